@@ -1,0 +1,20 @@
+# wahwah: reproduce Vesterinen et al. (2014) by simulation. See README.md.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/gates.smk"
+include: "workflow/rules/strobe.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/scorecard.smk"
+
+
+rule all:
+    input:
+        ALL_TARGETS,
+    default_target: True

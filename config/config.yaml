@@ -1,0 +1,59 @@
+# Default run: the whole paper. Every key is explained in config/README.md.
+device: config/devices/vesterinen2014.yaml
+device_overrides: {}          # deep-merged onto the device file (e.g. Q_a anharmonicity)
+
+bias_points: [1, 2, 3]        # Q_b bias points to simulate (keys of the device's bias_points)
+gate_times_ns: [16, 20, 24]   # t_g of every gate
+
+pulses:
+  sigma_over_tg: 0.25         # sigma = t_g / 4 (sigma = 4 ns at t_g = 16 ns)
+  edge_offset: false          # true: subtract the Gaussian's value at t = 0 (not in Eq. 1)
+  sample_rate_GSps: 1.0       # clock of the exported (I, Q) waveforms
+  # Table S3: optimised Q_a DRAG, Q_a Wah-Wah and Q_b DRAG pulses. Gates at (bias point,
+  # t_g) pairs not listed here are calibrated as DRAG with beta found numerically.
+  table:
+    - {bias_point: 1, tg_ns: 16, target: qa, envelope: wahwah, theta: pi,   Am: 0.9,    fm_MHz: 12.5, beta_ns: 0.9}
+    - {bias_point: 1, tg_ns: 16, target: qa, envelope: wahwah, theta: pi/2, Am: 0.9,    fm_MHz: 25.0, beta_ns: 1.85}
+    - {bias_point: 1, tg_ns: 16, target: qa, envelope: drag,   theta: pi,   beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 16, target: qa, envelope: drag,   theta: pi/2, beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 16, target: qb, envelope: drag,   theta: pi,   beta_ns: 0.7}
+    - {bias_point: 1, tg_ns: 16, target: qb, envelope: drag,   theta: pi/2, beta_ns: 0.7}
+    - {bias_point: 2, tg_ns: 16, target: qa, envelope: wahwah, theta: pi,   Am: 0.3585, fm_MHz: 99.6, beta_ns: 0.2}
+    - {bias_point: 2, tg_ns: 16, target: qa, envelope: wahwah, theta: pi/2, Am: 0.6743, fm_MHz: 76.5, beta_ns: 0.2}
+    - {bias_point: 2, tg_ns: 16, target: qa, envelope: drag,   theta: pi,   beta_ns: 0.2}
+    - {bias_point: 2, tg_ns: 16, target: qa, envelope: drag,   theta: pi/2, beta_ns: 0.2}
+    - {bias_point: 2, tg_ns: 16, target: qb, envelope: drag,   theta: pi,   beta_ns: -0.1}
+    - {bias_point: 2, tg_ns: 16, target: qb, envelope: drag,   theta: pi/2, beta_ns: -0.1}
+    - {bias_point: 3, tg_ns: 16, target: qa, envelope: wahwah, theta: pi,   Am: -0.8,   fm_MHz: 17.5, beta_ns: 0.2}
+    - {bias_point: 3, tg_ns: 16, target: qa, envelope: wahwah, theta: pi/2, Am: 0.5,    fm_MHz: 25.0, beta_ns: 0.3}
+    - {bias_point: 3, tg_ns: 16, target: qa, envelope: drag,   theta: pi,   beta_ns: 0.2}
+    - {bias_point: 3, tg_ns: 16, target: qa, envelope: drag,   theta: pi/2, beta_ns: 0.2}
+    - {bias_point: 3, tg_ns: 16, target: qb, envelope: drag,   theta: pi,   beta_ns: -0.1}
+    - {bias_point: 3, tg_ns: 16, target: qb, envelope: drag,   theta: pi/2, beta_ns: -0.1}
+    - {bias_point: 1, tg_ns: 20, target: qa, envelope: wahwah, theta: pi,   Am: 0.23,   fm_MHz: 13.8, beta_ns: 0.62}
+    - {bias_point: 1, tg_ns: 20, target: qa, envelope: wahwah, theta: pi/2, Am: 0.68,   fm_MHz: 23.8, beta_ns: 0.95}
+    - {bias_point: 1, tg_ns: 20, target: qa, envelope: drag,   theta: pi,   beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 20, target: qa, envelope: drag,   theta: pi/2, beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 20, target: qb, envelope: drag,   theta: pi,   beta_ns: 0.68}
+    - {bias_point: 1, tg_ns: 20, target: qb, envelope: drag,   theta: pi/2, beta_ns: 0.68}
+    - {bias_point: 1, tg_ns: 24, target: qa, envelope: wahwah, theta: pi,   Am: -0.65,  fm_MHz: 15.0, beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 24, target: qa, envelope: wahwah, theta: pi/2, Am: 0.45,   fm_MHz: 22.5, beta_ns: 0.7}
+    - {bias_point: 1, tg_ns: 24, target: qa, envelope: drag,   theta: pi,   beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 24, target: qa, envelope: drag,   theta: pi/2, beta_ns: 0.6}
+    - {bias_point: 1, tg_ns: 24, target: qb, envelope: drag,   theta: pi,   beta_ns: 0.7}
+    - {bias_point: 1, tg_ns: 24, target: qb, envelope: drag,   theta: pi/2, beta_ns: 0.7}
+
+calibration:
+  xtol: 1.0e-6                  # convergence of (A_theta / first estimate, beta / ns)
+
+numerics:
+  levels: 3                     # levels kept per transmon (>= 3)
+  dt_ns: 0.2                    # step of the 4th-order Magnus propagator (convergence: tests)
+
+stroboscopic:                   # Figs 2 and S2
+  bias_point: 1
+  tg_ns: 16
+  buffer_ns: 2.0                # t_b between pulses
+  n_pulses: 4
+  phase_step_deg: {pi: 237.0, pi/2: 319.0}
+  pulse_parameters: paper       # paper: Table S3 beta, A calibrated; calibrated: (A, beta) calibrated

@@ -1,0 +1,3 @@
+cores: 2
+rerun-triggers: [mtime, params, input, code]
+printshellcmds: true

@@ -1,0 +1,125 @@
+"""Loading, merging and validating YAML configuration with errors that name file and key."""
+
+from __future__ import annotations
+
+import copy
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable
+
+import jsonschema
+import yaml
+
+
+class ConfigError(ValueError):
+    """Bad configuration: the message names the file, the key and what is allowed."""
+
+
+def deep_merge(base: dict, update: dict) -> dict:
+    """Return ``base`` updated by ``update``: dicts merge recursively, other values replace."""
+    out = copy.deepcopy(base)
+    for key, value in update.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def load_yaml(path: str | Path, what: str = "file") -> dict:
+    """Read a YAML mapping, raising ConfigError for a missing file or invalid YAML."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"{path}: {what} does not exist")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: must be a YAML mapping of keys to values")
+    return data
+
+
+def load_schema(name: str) -> dict:
+    """The packaged JSON schema ``name`` (``config`` or ``device``)."""
+    text = resources.files("wahwah.schemas").joinpath(f"{name}.schema.yaml").read_text()
+    return yaml.safe_load(text)
+
+
+def key_path(parts: Iterable[Any]) -> str:
+    """Dotted key path, list indices in brackets: ``pulses.table[3].Am``."""
+    out = ""
+    for part in parts:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "<top level>"
+
+
+def _describe(error: jsonschema.ValidationError) -> str:
+    """What the schema allows at the failing key, in words."""
+    schema, validator = error.schema, error.validator
+    if validator == "additionalProperties":
+        allowed = sorted(schema.get("properties", {}))
+        extra = sorted(set(error.instance) - set(allowed))
+        return f"unknown key(s) {extra}; allowed keys: {allowed}"
+    if validator == "required":
+        return error.message
+    if validator == "enum":
+        return f"got {error.instance!r}; allowed values: {schema['enum']}"
+    if validator == "type":
+        return f"got {error.instance!r} of type {type(error.instance).__name__}; expected {schema['type']}"
+    if validator in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
+        rel = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
+        return f"got {error.instance!r}; must be {rel[validator]} {error.validator_value}"
+    return error.message
+
+
+def _with_defaults(validator_class):
+    """A validator class that fills ``default`` values while validating."""
+    validate_props = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for prop, sub in properties.items():
+                if "default" in sub and prop not in instance:
+                    instance[prop] = copy.deepcopy(sub["default"])
+        yield from validate_props(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+def validate(data: dict, schema_name: str, source: str, locate=None) -> dict:
+    """Validate ``data`` against a packaged schema, fill defaults, return the filled copy.
+
+    ``locate(path_parts) -> str`` may name the file that set a failing key (merged configs).
+    """
+    data = copy.deepcopy(data)
+    cls = _with_defaults(jsonschema.Draft202012Validator)
+    error = jsonschema.exceptions.best_match(cls(load_schema(schema_name)).iter_errors(data))
+    if error is not None:
+        parts = list(error.absolute_path)
+        if error.validator == "required" and isinstance(error.instance, dict):
+            missing = [k for k in error.validator_value if k not in error.instance]
+            parts = parts + missing[:1]
+        if error.validator == "additionalProperties" and isinstance(error.instance, dict):
+            extra = sorted(set(error.instance) - set(error.schema.get("properties", {})))
+            parts = parts + extra[:1]
+        where = locate(parts) if locate else source
+        raise ConfigError(f"{where}: key '{key_path(parts)}': {_describe(error)}")
+    return data
+
+
+def file_setting(parts: list, files: list[str], default: str) -> str:
+    """The last of ``files`` whose YAML sets the key path ``parts`` (else ``default``)."""
+    for path in reversed(files):
+        try:
+            node: Any = yaml.safe_load(Path(path).read_text())
+        except (OSError, yaml.YAMLError):
+            continue
+        for part in parts:
+            try:
+                node = node[part]
+            except (KeyError, IndexError, TypeError):
+                break
+        else:
+            return str(path)
+    return default

@@ -1,0 +1,159 @@
+"""Device parameters: load, validate and resolve a device file at one bias point.
+
+Frequencies in the file are in GHz/MHz; the model works in rad/ns (``2*pi*GHz``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .configtools import ConfigError, deep_merge, load_yaml, validate
+
+TRANSMONS = ("qa", "qb")
+TWO_PI = 2.0 * np.pi
+
+
+@dataclass(frozen=True)
+class Transmon:
+    """One transmon at one bias point.
+
+    f01_GHz, anharmonicity_MHz (f12 - f01), coherence times in us, Rabi ratios (01, 12).
+    """
+
+    name: str
+    f01_GHz: float
+    anharmonicity_MHz: float
+    T1_us: float | None = None
+    T1_21_us: float | None = None
+    T2_ramsey_us: float | None = None
+    T2_echo_us: float | None = None
+    rabi_01: float = 1.0
+    rabi_12: float = np.sqrt(2.0)
+
+    @property
+    def f12_GHz(self) -> float:
+        return self.f01_GHz + self.anharmonicity_MHz * 1e-3
+
+    def level_frequencies_GHz(self, levels: int) -> np.ndarray:
+        """Level energies E_l / h in GHz, Duffing form l*f01 + l(l-1)/2 * anharmonicity."""
+        n = np.arange(levels)
+        return n * self.f01_GHz + 0.5 * n * (n - 1) * self.anharmonicity_MHz * 1e-3
+
+
+@dataclass(frozen=True)
+class Device:
+    """Both transmons at one bias point and the couplings of each drive carrier.
+
+    couplings[drive][transmon] lists lambda_1, lambda_2, ... (relative units).
+    """
+
+    name: str
+    bias_point: int
+    transmons: dict
+    couplings: dict
+    source: str = ""
+
+    def carrier_GHz(self, drive: str) -> float:
+        """Carrier of a drive: the f01 of the transmon it is named after."""
+        return self.transmons[drive].f01_GHz
+
+    def delta_MHz(self) -> float:
+        """delta = f12 of Q_b - f01 of Q_a, in MHz."""
+        return (self.transmons["qb"].f12_GHz - self.transmons["qa"].f01_GHz) * 1e3
+
+    def frame_energies(self, transmon: str, drive: str, levels: int) -> np.ndarray:
+        """Level energies (rad/ns) of ``transmon`` in the frame rotating at ``drive``'s carrier."""
+        n = np.arange(levels)
+        f = self.transmons[transmon].level_frequencies_GHz(levels) - n * self.carrier_GHz(drive)
+        return TWO_PI * f
+
+    def lambdas(self, drive: str, transmon: str, levels: int) -> np.ndarray:
+        """Couplings lambda_l, l = 1 .. levels-1; beyond the listed ones extended as sqrt(l)."""
+        given = list(self.couplings[drive][transmon])
+        while len(given) < levels - 1:
+            last = len(given)
+            given.append(given[-1] * np.sqrt((last + 1) / last))
+        return np.array(given[: levels - 1], dtype=float)
+
+
+def derived_couplings(transmons: dict) -> dict:
+    """Couplings of a drive without a coupling table: the measured Rabi ratios.
+
+    The Rabi table gives each transition's Rabi frequency for equal-amplitude drives at
+    that transition; assuming a flat feedline response between the transition and the
+    carrier, this is the drive's coupling to it (config/README.md).
+    """
+    return {k: [t.rabi_01, t.rabi_12] for k, t in transmons.items()}
+
+
+def _check_physics(raw: dict, path: str) -> None:
+    """Checks a schema cannot express: T2 <= 2 T1 and each bias point complete."""
+    for bias, per in raw["bias_points"].items():
+        for name in TRANSMONS:
+            merged = deep_merge(raw["transmons"][name], per.get(name, {}))
+            where = f"bias_points.{bias}.{name}"
+            for key in ("f01_GHz", "anharmonicity_MHz"):
+                if key not in merged:
+                    raise ConfigError(
+                        f"{path}: key '{where}.{key}': missing; give it under "
+                        f"transmons.{name} or bias_points.{bias}.{name}"
+                    )
+            coh = merged.get("coherence")
+            if coh:
+                for t2 in ("T2_ramsey_us", "T2_echo_us"):
+                    if coh[t2] > 2 * coh["T1_us"]:
+                        raise ConfigError(
+                            f"{path}: key '{where}.coherence.{t2}': {coh[t2]} us exceeds "
+                            f"2*T1_us = {2 * coh['T1_us']} us; allowed: T2 <= 2*T1"
+                        )
+
+
+def load_device_file(path: str | Path, overrides: dict | None = None) -> dict:
+    """Read, merge ``overrides`` and validate a device file; return the raw mapping."""
+    path = str(path)
+    raw = load_yaml(path, "device file")
+    raw = {k: v for k, v in raw.items()}
+    raw = deep_merge(raw, overrides or {})
+    raw["bias_points"] = {str(k): v for k, v in (raw.get("bias_points") or {}).items()}
+    raw = validate(raw, "device", path)
+    _check_physics(raw, path)
+    return raw
+
+
+def resolve(raw: dict, bias_point: int, source: str = "") -> Device:
+    """The Device of a validated device mapping at ``bias_point``."""
+    key = str(bias_point)
+    if key not in raw["bias_points"]:
+        raise ConfigError(
+            f"{source}: bias point {bias_point} is not in the device file; "
+            f"allowed: {sorted(int(k) for k in raw['bias_points'])}"
+        )
+    transmons = {}
+    for name in TRANSMONS:
+        merged = deep_merge(raw["transmons"][name], raw["bias_points"][key].get(name, {}))
+        coh = merged.get("coherence", {})
+        rabi = merged.get("rabi_ratio", {"01": 1.0, "12": np.sqrt(2.0)})
+        transmons[name] = Transmon(
+            name=name,
+            f01_GHz=float(merged["f01_GHz"]),
+            anharmonicity_MHz=float(merged["anharmonicity_MHz"]),
+            T1_us=coh.get("T1_us"),
+            T1_21_us=coh.get("T1_21_us"),
+            T2_ramsey_us=coh.get("T2_ramsey_us"),
+            T2_echo_us=coh.get("T2_echo_us"),
+            rabi_01=float(rabi["01"]),
+            rabi_12=float(rabi["12"]),
+        )
+    couplings = {}
+    for drive in TRANSMONS:
+        table = raw["drives"][drive].get("couplings")
+        couplings[drive] = table if table else derived_couplings(transmons)
+    return Device(raw["name"], int(bias_point), transmons, couplings, source)
+
+
+def load_device(path: str | Path, bias_point: int, overrides: dict | None = None) -> Device:
+    """Load and validate a device file and resolve it at ``bias_point``."""
+    return resolve(load_device_file(path, overrides), bias_point, str(path))

@@ -1,0 +1,28 @@
+"""A resolved device as plain data: frequencies, frame energies and couplings (for JSON)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .device import TRANSMONS, Device
+
+
+def device_summary(device: Device, levels: int) -> dict:
+    """Parameters and derived quantities of ``device``; frequencies in GHz and MHz."""
+    out = {"name": device.name, "bias_point": device.bias_point, "levels": levels,
+           "delta_MHz": device.delta_MHz(), "transmons": {}, "drives": {}}
+    for name, t in device.transmons.items():
+        out["transmons"][name] = {
+            "f01_GHz": t.f01_GHz, "f12_GHz": t.f12_GHz, "anharmonicity_MHz": t.anharmonicity_MHz,
+            "level_frequencies_GHz": t.level_frequencies_GHz(levels).tolist(),
+            "T1_us": t.T1_us, "T1_21_us": t.T1_21_us, "T2_ramsey_us": t.T2_ramsey_us,
+            "T2_echo_us": t.T2_echo_us,
+        }
+    for drive in TRANSMONS:
+        out["drives"][drive] = {
+            "carrier_GHz": device.carrier_GHz(drive),
+            "couplings": {k: device.lambdas(drive, k, levels).tolist() for k in TRANSMONS},
+            "frame_energies_MHz": {k: (device.frame_energies(k, drive, levels) * 1e3 / (2 * np.pi)).tolist()
+                                   for k in TRANSMONS},
+        }
+    return out

@@ -1,0 +1,70 @@
+"""Fig. 1: level diagram of both transmons (a) and DRAG (b) / Wah-Wah (c) pi/2 envelopes."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from ..gateset import MHZ_PER_RAD_NS
+from ..pulses import Shape
+from .style import COLORS, QUADRATURE_COLORS
+
+
+def envelope_table(gates: dict[str, tuple[Shape, float]], n_points: int = 401) -> pd.DataFrame:
+    """Tidy (envelope, t_ns, quadrature, omega_MHz) of each gate's Omega_I, Omega_Q / 2pi."""
+    rows = []
+    for envelope, (shape, amplitude) in gates.items():
+        t = np.linspace(0.0, shape.tg_ns, n_points)
+        omega_i, omega_q = shape.unit_envelopes(t)
+        for quad, values in (("I", omega_i), ("Q", omega_q)):
+            rows.append(pd.DataFrame({"panel": "b" if envelope == "drag" else "c", "envelope": envelope,
+                                      "t_ns": t, "quadrature": quad,
+                                      "omega_MHz": amplitude * values * MHZ_PER_RAD_NS}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def level_table(summary: dict) -> pd.DataFrame:
+    """Tidy (transmon, level, frequency_GHz) of the level energies of the device summary."""
+    rows = [{"panel": "a", "transmon": name, "level": level, "frequency_GHz": f}
+            for name, t in summary["transmons"].items()
+            for level, f in enumerate(t["level_frequencies_GHz"][:3])]
+    return pd.DataFrame(rows)
+
+
+def _levels(ax, summary: dict) -> None:
+    qa, qb = summary["transmons"]["qa"], summary["transmons"]["qb"]
+    for x, (name, t) in zip((0.0, 1.0), (("a", qa), ("b", qb))):
+        f = t["level_frequencies_GHz"][:3]
+        for level, e in enumerate(f):
+            ax.plot([x - 0.3, x + 0.3], [e, e], color=COLORS[str(level)], lw=2)
+            ax.text(x + 0.33, e, rf"$|{level}_{name}\rangle$", va="center", fontsize=8)
+        for lo, label in ((0, rf"$\omega_{{01}}^{name}/2\pi$ = {f[1]:.3f} GHz"),
+                          (1, rf"$\omega_{{12}}^{name}/2\pi$ = {f[2] - f[1]:.3f} GHz")):
+            ax.annotate("", xy=(x - 0.1 + 0.2 * lo, f[lo + 1]), xytext=(x - 0.1 + 0.2 * lo, f[lo]),
+                        arrowprops={"arrowstyle": "<->", "color": "0.3", "lw": 0.8})
+            ax.text(x, (f[lo] + f[lo + 1]) / 2, label, ha="center", va="center", fontsize=6.5,
+                    bbox={"fc": "white", "ec": "none", "pad": 0.5})
+    ax.set_title(rf"(a) $\delta = \omega_{{12}}^b - \omega_{{01}}^a = 2\pi\times{summary['delta_MHz']:.0f}$ MHz",
+                 fontsize=9)
+    ax.set_xlim(-0.5, 1.6)
+    ax.set_xticks([0, 1], [r"$Q_a$", r"$Q_b$"])
+    ax.set_ylabel("level energy / h (GHz)")
+
+
+def plot(summary: dict, envelopes: pd.DataFrame):
+    """Fig. 1 as three panels; returns the figure."""
+    fig, axes = plt.subplots(1, 3, figsize=(9.0, 3.0), gridspec_kw={"width_ratios": [1.2, 1, 1]})
+    _levels(axes[0], summary)
+    for ax, (panel, title) in zip(axes[1:], (("b", "(b) DRAG"), ("c", "(c) Wah-Wah"))):
+        sel = envelopes[envelopes.panel == panel]
+        for quad, trace in sel.groupby("quadrature"):
+            ax.plot(trace.t_ns, trace.omega_MHz, color=QUADRATURE_COLORS[quad], lw=1.4,
+                    label=rf"$\Omega_{quad}/2\pi$")
+        ax.axhline(0, color="0.6", lw=0.5)
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("time $t$ (ns)")
+        ax.legend(frameon=False)
+    axes[1].set_ylabel("envelope (MHz)")
+    fig.tight_layout()
+    return fig

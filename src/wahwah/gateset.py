@@ -1,0 +1,127 @@
+"""The gate set of a run: which pulses to calibrate, their calibration, and lookup.
+
+For every bias point and gate time: Q_a DRAG and Q_b DRAG pi and pi/2 pulses, and the
+Q_a Wah-Wah pulses that Table S3 lists. Each gate is calibrated twice where Table S3
+gives beta: ``paper`` (beta from the table, A_theta calibrated) and ``calibrated``
+(A_theta and beta calibrated); gates without a table row get ``calibrated`` only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .device import Device
+from .gates import CalibratedGate, calibrate
+from .model import driven_transmon
+from .pulses import THETAS, Shape, sampled_waveform
+from .runconfig import table_key
+
+MHZ_PER_RAD_NS = 1e3 / (2 * np.pi)
+
+
+@dataclass(frozen=True)
+class GateSpec:
+    """One gate to calibrate; beta_ns is the starting (or, for ``paper``, fixed) beta."""
+
+    bias_point: int
+    tg_ns: float
+    target: str
+    envelope: str
+    theta: str
+    parameters: str
+    Am: float
+    fm_MHz: float
+    beta_ns: float
+    beta_paper_ns: float | None
+
+
+def gate_specs(cfg: dict, bias_point: int) -> list[GateSpec]:
+    """All gates of ``bias_point`` at every configured gate time."""
+    table = {table_key(r): r for r in cfg["pulses"]["table"]}
+    specs = []
+    for tg in cfg["gate_times_ns"]:
+        for target, envelope in (("qa", "drag"), ("qa", "wahwah"), ("qb", "drag")):
+            for theta in THETAS:
+                row = table.get((bias_point, float(tg), target, envelope, theta))
+                if row is None and envelope == "wahwah":
+                    continue
+                am, fm = (row["Am"], row["fm_MHz"]) if row else (0.0, 0.0)
+                beta = row["beta_ns"] if row else None
+                modes = ("paper", "calibrated") if row else ("calibrated",)
+                for mode in modes:
+                    specs.append(GateSpec(bias_point, float(tg), target, envelope, theta, mode,
+                                          am, fm, beta if beta is not None else 0.0, beta))
+    return specs
+
+
+def spec_shape(spec: GateSpec, pulses_cfg: dict) -> Shape:
+    """Envelope shape of a spec with the run's sigma and edge convention."""
+    return Shape(spec.tg_ns, spec.Am, spec.fm_MHz, spec.beta_ns,
+                 sigma_ns=pulses_cfg["sigma_over_tg"] * spec.tg_ns, edge_offset=pulses_cfg["edge_offset"])
+
+
+def calibrate_spec(device: Device, spec: GateSpec, pulses_cfg: dict, numerics: dict,
+                   xtol: float) -> CalibratedGate:
+    """Calibrate one gate on its target transmon, in the frame of its own carrier."""
+    levels, dt = numerics["levels"], numerics["dt_ns"]
+    op = driven_transmon(device, spec.target, spec.target, levels)
+    lambda1 = device.lambdas(spec.target, spec.target, levels)[0]
+    return calibrate(op, spec_shape(spec, pulses_cfg), THETAS[spec.theta], lambda1, dt,
+                     fix_beta=spec.parameters == "paper", tol=xtol)
+
+
+def gate_row(spec: GateSpec, gate: CalibratedGate) -> dict:
+    """Tidy row of the gates table (amplitudes as Omega / 2pi in MHz)."""
+    return {
+        "bias_point": spec.bias_point, "tg_ns": spec.tg_ns, "target": spec.target,
+        "envelope": spec.envelope, "theta": spec.theta, "parameters": spec.parameters,
+        "Am": spec.Am, "fm_MHz": spec.fm_MHz, "sigma_ns": gate.shape.sigma,
+        "edge_offset": gate.shape.edge_offset,
+        "beta_ns": gate.shape.beta_ns, "beta_paper_ns": spec.beta_paper_ns,
+        "A_first_estimate_MHz": gate.first_estimate * MHZ_PER_RAD_NS,
+        "A_theta_MHz": gate.amplitude * MHZ_PER_RAD_NS,
+        "area_estimate_error": gate.amplitude / gate.first_estimate - 1.0,
+        "rotation_angle_rad": gate.rotation_angle, "gate_error": gate.gate_error,
+        "internal_leakage": gate.internal_leakage,
+    }
+
+
+def calibrate_bias_point(device: Device, cfg: dict, log=print) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(gates table, sampled waveforms) of every gate at the device's bias point."""
+    rows, waves = [], []
+    specs = gate_specs(cfg, device.bias_point)
+    for k, spec in enumerate(specs, 1):
+        gate = calibrate_spec(device, spec, cfg["pulses"], cfg["numerics"], cfg["calibration"]["xtol"])
+        row = gate_row(spec, gate)
+        rows.append(row)
+        log(f"[{k}/{len(specs)}] {spec.target} {spec.envelope} {spec.theta} tg={spec.tg_ns:g} ns "
+            f"{spec.parameters}: beta={row['beta_ns']:.4f} ns, error={row['gate_error']:.2e}, "
+            f"leakage={row['internal_leakage']:.2e}")
+        wave = sampled_waveform(gate.shape, gate.amplitude, cfg["pulses"]["sample_rate_GSps"])
+        for key in ("bias_point", "tg_ns", "target", "envelope", "theta", "parameters"):
+            wave.insert(0, key, row[key])
+        waves.append(wave)
+    key_cols = ["bias_point", "tg_ns", "target", "envelope", "theta", "parameters"]
+    waves_frame = pd.concat(waves, ignore_index=True)
+    return pd.DataFrame(rows), waves_frame[key_cols + ["t_ns", "I_MHz", "Q_MHz"]]
+
+
+def gate_from_row(row: pd.Series | dict) -> tuple[Shape, float]:
+    """(shape, amplitude in rad/ns) of a row of the gates table."""
+    shape = Shape(float(row["tg_ns"]), float(row["Am"]), float(row["fm_MHz"]), float(row["beta_ns"]),
+                  sigma_ns=float(row["sigma_ns"]), edge_offset=bool(row.get("edge_offset", False)))
+    return shape, float(row["A_theta_MHz"]) / MHZ_PER_RAD_NS
+
+
+def select_gate(table: pd.DataFrame, **keys) -> pd.Series:
+    """The single row of a gates table matching ``keys`` (e.g. target='qa', theta='pi')."""
+    mask = np.ones(len(table), dtype=bool)
+    for key, value in keys.items():
+        mask &= (table[key] == value).to_numpy()
+    rows = table[mask]
+    if len(rows) != 1:
+        raise KeyError(f"{len(rows)} gates match {keys}")
+    return rows.iloc[0]

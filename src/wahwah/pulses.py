@@ -1,0 +1,93 @@
+"""DRAG and Wah-Wah envelopes, Eqs. (1)-(2) of the paper.
+
+Omega_I(t) = A * g(t) * [1 - Am cos(wm (t - tg/2))],  Omega_Q(t) = beta * dOmega_I/dt,
+g a Gaussian of width sigma centred at tg/2 and truncated to [0, tg]. Amplitudes in
+rad/ns, times in ns, fm in MHz (wm = 2*pi*fm). DRAG is Am = 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import quad
+
+THETAS = {"pi": np.pi, "pi/2": np.pi / 2}
+
+
+@dataclass(frozen=True)
+class Shape:
+    """Envelope shape without amplitude: gate time, width, sideband modulation, DRAG beta.
+
+    sigma_ns None means tg/4. edge_offset subtracts the Gaussian's value at t = 0.
+    """
+
+    tg_ns: float
+    Am: float = 0.0
+    fm_MHz: float = 0.0
+    beta_ns: float = 0.0
+    sigma_ns: float | None = None
+    edge_offset: bool = False
+
+    @property
+    def sigma(self) -> float:
+        return self.tg_ns / 4.0 if self.sigma_ns is None else self.sigma_ns
+
+    @property
+    def wm(self) -> float:
+        """Modulation angular frequency, rad/ns."""
+        return 2.0 * np.pi * self.fm_MHz * 1e-3
+
+    def with_beta(self, beta_ns: float) -> "Shape":
+        return replace(self, beta_ns=beta_ns)
+
+    def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(Omega_I, Omega_Q) for A = 1 at times t (ns); zero outside [0, tg]."""
+        t = np.asarray(t, dtype=float)
+        x = t - 0.5 * self.tg_ns
+        s2 = self.sigma**2
+        g = np.exp(-(x**2) / (2 * s2))
+        g0 = np.exp(-((0.5 * self.tg_ns) ** 2) / (2 * s2)) if self.edge_offset else 0.0
+        m = 1.0 - self.Am * np.cos(self.wm * x)
+        dm = self.Am * self.wm * np.sin(self.wm * x)
+        inside = (t >= 0.0) & (t <= self.tg_ns)
+        omega_i = np.where(inside, (g - g0) * m, 0.0)
+        d_omega_i = np.where(inside, -x / s2 * g * m + (g - g0) * dm, 0.0)
+        return omega_i, self.beta_ns * d_omega_i
+
+    def area(self) -> float:
+        """Integral of the unit in-phase envelope over [0, tg], ns."""
+        return quad(lambda t: float(self.unit_envelopes(np.array([t]))[0][0]), 0.0, self.tg_ns,
+                    limit=200, epsabs=1e-13, epsrel=1e-12)[0]
+
+
+def area_amplitude(shape: Shape, theta: float, lambda1: float) -> float:
+    """Area-preserving first estimate of A_theta (rad/ns): lambda1 * A * area = theta.
+
+    For Eq. (1) with tg = 4 sigma this is the supplement's DRAG amplitude times
+    I_DRAG / (I_DRAG - Am I_WW). Raises ValueError when the area is not positive.
+    """
+    area = shape.area()
+    if area <= 1e-9 * shape.tg_ns:
+        raise ValueError(f"in-phase envelope has no positive area (Am={shape.Am}, fm={shape.fm_MHz} MHz)")
+    return theta / (lambda1 * area)
+
+
+def rotate(omega_i: np.ndarray, omega_q: np.ndarray, phase_rad: float):
+    """Quadratures of the envelope with drive phase phi: (I + iQ) * exp(i phi)."""
+    c, s = np.cos(phase_rad), np.sin(phase_rad)
+    return omega_i * c - omega_q * s, omega_i * s + omega_q * c
+
+
+def sampled_waveform(shape: Shape, amplitude: float, rate_GSps: float, phase_rad: float = 0.0) -> pd.DataFrame:
+    """(I, Q) samples on a clock of ``rate_GSps``, sample k at t = (k + 1/2)/rate.
+
+    Columns t_ns, I_MHz, Q_MHz (Omega / 2pi in MHz).
+    """
+    n = int(round(shape.tg_ns * rate_GSps))
+    t = (np.arange(n) + 0.5) / rate_GSps
+    omega_i, omega_q = shape.unit_envelopes(t)
+    omega_i, omega_q = rotate(amplitude * omega_i, amplitude * omega_q, phase_rad)
+    scale = 1e3 / (2 * np.pi)
+    return pd.DataFrame({"t_ns": t, "I_MHz": omega_i * scale, "Q_MHz": omega_q * scale})

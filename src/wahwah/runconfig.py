@@ -1,0 +1,60 @@
+"""The run configuration (config/config.yaml and --configfile overrides), validated as a whole.
+
+Everything is checked before any job runs: the schema, the device file, and the
+cross-references between them (bias points, gate times, Table S3 rows).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from .configtools import ConfigError, file_setting, key_path, validate
+from .device import load_device_file
+
+
+def table_key(row: dict) -> tuple:
+    """Identity of a Table S3 row: (bias_point, tg_ns, target, envelope, theta)."""
+    return (row["bias_point"], float(row["tg_ns"]), row["target"], row["envelope"], row["theta"])
+
+
+def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dict]:
+    """Return (filled config, validated device mapping); raise ConfigError naming file and key."""
+    files = [str(f) for f in configfiles]
+    default_file = files[-1] if files else "<config>"
+
+    def where(parts: list) -> str:
+        return file_setting(parts, files, default_file)
+
+    cfg = validate(config, "config", default_file, locate=where)
+    device = load_device_file(cfg["device"], cfg.get("device_overrides"))
+    known = sorted(int(k) for k in device["bias_points"])
+
+    def fail(parts: list, message: str):
+        raise ConfigError(f"{where(parts)}: key '{key_path(parts)}': {message}")
+
+    for i, b in enumerate(cfg["bias_points"]):
+        if b not in known:
+            fail(["bias_points", i], f"bias point {b} is not in {cfg['device']}; allowed: {known}")
+    for i, row in enumerate(cfg["pulses"]["table"]):
+        if row["bias_point"] not in known:
+            fail(["pulses", "table", i, "bias_point"], f"bias point {row['bias_point']} is not in "
+                 f"{cfg['device']}; allowed: {known}")
+        if row["envelope"] == "drag" and (row["Am"] != 0.0 or row["fm_MHz"] != 0.0):
+            fail(["pulses", "table", i, "Am"], "a drag row has no sideband modulation; allowed: Am = fm_MHz = 0")
+        if row["envelope"] == "wahwah" and row["target"] != "qa":
+            fail(["pulses", "table", i, "target"], "Wah-Wah pulses are defined for the Q_a drive; allowed: qa")
+    counts = Counter(table_key(r) for r in cfg["pulses"]["table"])
+    for i, row in enumerate(cfg["pulses"]["table"]):
+        if counts[table_key(row)] > 1:
+            fail(["pulses", "table", i], f"duplicate row for {table_key(row)}; allowed: one row per gate")
+    strobe = cfg["stroboscopic"]
+    if strobe["bias_point"] not in cfg["bias_points"]:
+        fail(["stroboscopic", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
+    if float(strobe["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
+        fail(["stroboscopic", "tg_ns"], f"must be one of gate_times_ns {cfg['gate_times_ns']}")
+    for env in ("drag", "wahwah"):
+        for theta in ("pi", "pi/2"):
+            if (strobe["bias_point"], float(strobe["tg_ns"]), "qa", env, theta) not in counts:
+                fail(["pulses", "table"], f"needs a row for the {env} {theta} Q_a pulse at bias point "
+                     f"{strobe['bias_point']}, tg_ns {strobe['tg_ns']} (used by Figs. 2 and S2)")
+    return cfg, device

@@ -1,0 +1,1 @@
+"""JSON schemas (YAML) of the run config and of device files."""

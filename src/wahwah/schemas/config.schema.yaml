@@ -1,0 +1,68 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: wahwah run configuration (config/config.yaml)
+type: object
+additionalProperties: false
+required: [device, bias_points, gate_times_ns, pulses, calibration, numerics, stroboscopic]
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  theta: {type: string, enum: [pi, pi/2]}
+properties:
+  device: {type: string, description: path of the device YAML file}
+  device_overrides: {type: object, default: {}, description: deep-merged onto the device file}
+  bias_points:
+    type: array
+    minItems: 1
+    items: {type: integer}
+  gate_times_ns:
+    type: array
+    minItems: 1
+    items: {$ref: "#/$defs/positive"}
+  pulses:
+    type: object
+    additionalProperties: false
+    required: [table]
+    properties:
+      sigma_over_tg: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25}
+      edge_offset: {type: boolean, default: false}
+      sample_rate_GSps: {$ref: "#/$defs/positive", default: 1.0}
+      table:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [bias_point, tg_ns, target, envelope, theta, beta_ns]
+          properties:
+            bias_point: {type: integer}
+            tg_ns: {$ref: "#/$defs/positive"}
+            target: {type: string, enum: [qa, qb]}
+            envelope: {type: string, enum: [drag, wahwah]}
+            theta: {$ref: "#/$defs/theta"}
+            Am: {type: number, minimum: -1, maximum: 1, default: 0.0}
+            fm_MHz: {type: number, minimum: 0, default: 0.0}
+            beta_ns: {type: number}
+  calibration:
+    type: object
+    additionalProperties: false
+    properties:
+      xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, default: 1.0e-6}
+  numerics:
+    type: object
+    additionalProperties: false
+    properties:
+      levels: {type: integer, minimum: 3, maximum: 8, default: 3}
+      dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
+  stroboscopic:
+    type: object
+    additionalProperties: false
+    properties:
+      bias_point: {type: integer, default: 1}
+      tg_ns: {$ref: "#/$defs/positive", default: 16}
+      buffer_ns: {type: number, minimum: 0, default: 2.0}
+      n_pulses: {type: integer, minimum: 1, default: 4}
+      phase_step_deg:
+        type: object
+        additionalProperties: false
+        properties:
+          pi: {type: number, default: 237.0}
+          pi/2: {type: number, default: 319.0}
+      pulse_parameters: {type: string, enum: [paper, calibrated], default: paper}

@@ -1,0 +1,93 @@
+"""Scorecard rows of the foundation stage: device numbers, Figs. 2/S2 and Table S3 betas.
+
+Each row: quantity, paper_value, simulated_value, unit, source (the contract columns).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .io import scorecard_rows
+
+
+def row(quantity: str, paper, simulated, unit: str, source: str) -> dict:
+    return {"quantity": quantity, "paper_value": paper, "simulated_value": simulated,
+            "unit": unit, "source": source}
+
+
+def device_rows(summaries: list[dict]) -> list[dict]:
+    """delta per bias point, the Q_a leakage - Q_b qubit detuning, speed-limit numbers."""
+    paper_delta = {1: 57.0, 2: -60.0, 3: -81.0}
+    rows = []
+    for s in summaries:
+        b = s["bias_point"]
+        if b in paper_delta:
+            rows.append(row(f"delta/2pi at bias point {b}", paper_delta[b], s["delta_MHz"], "MHz",
+                            "main text; Table S1"))
+        if b == 1:
+            qa, qb = s["transmons"]["qa"], s["transmons"]["qb"]
+            rows.append(row("(omega12a - omega01b)/2pi at bias point 1", -770.0,
+                            (qa["f12_GHz"] - qb["f01_GHz"]) * 1e3, "MHz", "main text"))
+            rows.append(row("speed limit 2pi/|delta| at bias point 1", 20.0, 1e3 / abs(s["delta_MHz"]),
+                            "ns", "main text"))
+            for tg, paper in ((20.0, 1.1), (24.0, 1.4)):
+                rows.append(row(f"tg*|delta|/2pi at tg = {tg:g} ns", paper, tg * abs(s["delta_MHz"]) * 1e-3,
+                                "1", "Fig. S4 caption"))
+    return rows
+
+
+def _final(strobe: pd.DataFrame, envelope: str, qubit: str, level: int) -> float:
+    sel = strobe[(strobe.envelope == envelope) & (strobe.qubit == qubit) & (strobe.level == level)]
+    return float(sel.loc[sel.t_ns.idxmax(), "population"])
+
+
+def strobe_rows(strobe: pd.DataFrame, figure: str, theta: str) -> list[dict]:
+    """Leakage claims of Figs. 2 and S2 (final populations after the pulse train)."""
+    initial_p1b = float(strobe[(strobe.qubit == "qb") & (strobe.level == 1) & (strobe.t_ns == 0)
+                               & (strobe.envelope == "drag")].population.iloc[0])
+    rows = []
+    if theta == "pi":
+        rows.append(row("fraction of initial P1b leaked to |2b> by 4 Q_a DRAG pi pulses", 0.5,
+                        _final(strobe, "drag", "qb", 2) / initial_p1b, "1", f"main text, {figure}"))
+    else:
+        rows.append(row(f"final P2b after 4 Q_a DRAG {theta} pulses (large)", np.nan,
+                        _final(strobe, "drag", "qb", 2), "1", figure))
+    rows.append(row(f"final P2b after 4 Q_a Wah-Wah {theta} pulses", 0.0, _final(strobe, "wahwah", "qb", 2),
+                    "1", figure))
+    for env in ("drag", "wahwah"):
+        rows.append(row(f"final P2a (internal leakage) after 4 Q_a {env} {theta} pulses", 0.0,
+                        _final(strobe, env, "qa", 2), "1", figure))
+    return rows
+
+
+def gate_rows(gates: pd.DataFrame) -> list[dict]:
+    """Table S3 betas against calibrated ones, the area estimate's accuracy, A_pi/2 = A_pi / 2."""
+    rows = []
+    paper = gates[gates.parameters == "paper"]
+    cal = gates[gates.parameters == "calibrated"].set_index(["bias_point", "tg_ns", "target", "envelope", "theta"])
+    for _, r in paper.iterrows():
+        key = (r.bias_point, r.tg_ns, r.target, r.envelope, r.theta)
+        if key in cal.index:
+            rows.append(row(f"beta of {r.target} {r.envelope} {r.theta}, tg = {r.tg_ns:g} ns, bias point "
+                            f"{r.bias_point}", r.beta_paper_ns, cal.loc[key, "beta_ns"], "ns", "Table S3"))
+    ww = paper[paper.envelope == "wahwah"]
+    if len(ww):
+        rows.append(row("accuracy of the area-preserving A_theta estimate (max |A/A_est - 1|, Wah-Wah)",
+                        0.004, float(ww.area_estimate_error.abs().max()), "1", "Supplement, Pulse tuning"))
+    drag = paper[(paper.envelope == "drag")].set_index(["bias_point", "tg_ns", "target", "theta"])
+    ratios = [drag.loc[(b, t, q, "pi/2"), "A_theta_MHz"] / drag.loc[(b, t, q, "pi"), "A_theta_MHz"]
+              for (b, t, q, th) in drag.index if th == "pi" and (b, t, q, "pi/2") in drag.index]
+    if ratios:
+        rows.append(row("A_pi/2 / A_pi of DRAG pulses (mean over gates)", 0.5, float(np.mean(ratios)), "1",
+                        "Supplement, Pulse tuning"))
+    return rows
+
+
+def foundation_scorecard(summaries: list[dict], gates: pd.DataFrame, strobes: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """All foundation rows; ``strobes`` maps theta ('pi', 'pi/2') to its traces."""
+    figures = {"pi": "Fig. 2", "pi/2": "Fig. S2"}
+    rows = device_rows(summaries) + gate_rows(gates)
+    for theta, frame in strobes.items():
+        rows += strobe_rows(frame, figures[theta], theta)
+    return scorecard_rows(rows)

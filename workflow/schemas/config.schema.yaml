@@ -1,0 +1,1 @@
+../../src/wahwah/schemas/config.schema.yaml

@@ -1,0 +1,1 @@
+../../src/wahwah/schemas/device.schema.yaml
