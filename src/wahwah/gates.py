@@ -2,8 +2,8 @@
 
 The target transmon is simulated alone (the Hamiltonian has no transmon-transmon
 coupling, so the spectator does not change the target's evolution), in the frame of its
-own carrier. Errors are stated "up to virtual Z": z rotations before and after the gate
-are free, as they are absorbed by the frame (pulse phases) in a sequence.
+own carrier. Errors are stated "up to virtual Z": a z rotation after the gate is free,
+since a frame update of all later pulses absorbs it (its angle is reported).
 """
 
 from __future__ import annotations
@@ -34,44 +34,34 @@ def rotation_angle(u: np.ndarray) -> float:
     return float(2.0 * np.arctan2(off, diag))
 
 
-def _rz(a: float) -> np.ndarray:
-    return np.diag([np.exp(-0.5j * a), np.exp(0.5j * a)])
-
-
 def rx(theta: float) -> np.ndarray:
     """Ideal qubit rotation about x."""
     c, s = np.cos(theta / 2), np.sin(theta / 2)
     return np.array([[c, -1j * s], [-1j * s, c]])
 
 
-def average_gate_fidelity(u_q: np.ndarray, target: np.ndarray) -> float:
-    """Average fidelity of a (possibly leaky) 2x2 block to a unitary target.
+def _frame_terms(u: np.ndarray, theta: float) -> tuple[complex, complex]:
+    """X, Y with Tr(Rx(theta)^dag Rz(-a) U_q) = X exp(ia/2) + Y exp(-ia/2)."""
+    c, s = np.cos(theta / 2), np.sin(theta / 2)
+    return c * u[0, 0] + 1j * s * u[0, 1], c * u[1, 1] + 1j * s * u[1, 0]
 
-    F = (|Tr(V^dag U)|^2 + Tr(U^dag U)) / (d (d + 1)), d = 2.
+
+def gate_error(u: np.ndarray, theta: float) -> float:
+    """1 - average gate fidelity of the qubit block to Rx(theta) after the best virtual Z.
+
+    A z rotation after the gate is a frame update of all later pulses (free in a
+    sequence); its best angle gives |Tr| = |X| + |Y| exactly. Leakage counts as error:
+    F = (|Tr(V^dag U_q)|^2 + Tr(U_q^dag U_q)) / 6.
     """
-    overlap = abs(np.trace(target.conj().T @ u_q)) ** 2
-    return float((overlap + np.real(np.trace(u_q.conj().T @ u_q))) / 6.0)
-
-
-def gate_error_up_to_z(u: np.ndarray, theta: float) -> tuple[float, float, float]:
-    """(error, z_before, z_after): 1 - max over z frames of the fidelity to Rx(theta).
-
-    The best frame Rz(a) Rx(theta) Rz(b) is found from the four closed-form candidates
-    that align the diagonal and off-diagonal terms, then refined.
-    """
+    x, y = _frame_terms(u, theta)
     u_q = u[:2, :2]
-    target = rx(theta)
+    return float(1.0 - ((abs(x) + abs(y)) ** 2 + np.sum(np.abs(u_q) ** 2)) / 6.0)
 
-    def infidelity(ab):
-        return 1.0 - average_gate_fidelity(_rz(-ab[0]) @ u_q @ _rz(-ab[1]), target)
 
-    s = np.angle(u_q[0, 0]) - np.angle(u_q[1, 1])
-    d = np.angle(u_q[1, 0]) - np.angle(u_q[0, 1])
-    starts = [((s + d) / 2 + p, (s - d) / 2 + q) for p in (0, np.pi) for q in (0, np.pi)]
-    best = min(starts, key=infidelity)
-    res = minimize(infidelity, best, method="Nelder-Mead",
-                   options={"xatol": 1e-10, "fatol": 1e-14, "maxiter": 400})
-    return float(res.fun), float(res.x[0]), float(res.x[1])
+def virtual_z(u: np.ndarray, theta: float) -> float:
+    """Angle (rad) of the z rotation the gate leaves behind, Rz(a) Rx(theta) ~ U_q."""
+    x, y = _frame_terms(u, theta)
+    return float(np.angle(y) - np.angle(x))
 
 
 @dataclass(frozen=True)
@@ -84,26 +74,16 @@ class CalibratedGate:
     internal_leakage: float
     gate_error: float
     rotation_angle: float
-
-
-def error_bound(u: np.ndarray, theta: float) -> float:
-    """Gate error to Rx(theta) up to z frames, aligning diagonal and off-diagonal phases.
-
-    Uses |Tr| = cos(theta/2)(|U00|+|U11|) + sin(theta/2)(|U01|+|U10|), exact for a
-    unitary qubit block and a lower bound on the error otherwise; cheap and smooth.
-    """
-    u_q = u[:2, :2]
-    c, s = np.cos(theta / 2), np.sin(theta / 2)
-    overlap = (c * (abs(u_q[0, 0]) + abs(u_q[1, 1])) + s * (abs(u_q[0, 1]) + abs(u_q[1, 0]))) ** 2
-    return float(1.0 - (overlap + np.sum(np.abs(u_q) ** 2)) / 6.0)
+    virtual_z_rad: float
 
 
 def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt_ns: float,
               fix_beta: bool = False, tol: float = 1e-6) -> CalibratedGate:
     """Calibrate A_theta (and beta unless ``fix_beta``) of ``shape`` on transmon ``op``.
 
-    (A_theta, beta) minimise the gate error to Rx(theta) up to z frames, which requires
-    the rotation angle theta and penalises internal leakage; A starts from the
+    (A_theta, beta) minimise the gate error to Rx(theta) up to a virtual Z after the
+    gate: the rotation angle must be theta, the phase error (the part of the Stark
+    shift a frame update cannot absorb) vanish and the internal leakage be least. A starts from the
     area-preserving estimate, beta from ``shape.beta_ns``. Raises CalibrationError where
     the shape has no area or no amplitude comes within 10 % of the angle.
     """
@@ -114,7 +94,7 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
 
     def cost(x) -> float:
         a, beta = x[0] * first, (x[1] if len(x) > 1 else shape.beta_ns)
-        return error_bound(pulse_propagator(op, shape.with_beta(beta), a, dt_ns), theta)
+        return gate_error(pulse_propagator(op, shape.with_beta(beta), a, dt_ns), theta)
 
     if fix_beta:
         res = minimize_scalar(lambda x: cost([x]), bounds=(0.6, 1.6), method="bounded",
@@ -132,4 +112,5 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
     angle = rotation_angle(u)
     if abs(angle - theta) > 0.1 * theta:
         raise CalibrationError(f"best pulse rotates by {angle:.4g} rad, not {theta:.4g}")
-    return CalibratedGate(shape, a, first, internal_leakage(u), gate_error_up_to_z(u, theta)[0], angle)
+    return CalibratedGate(shape, a, first, internal_leakage(u), gate_error(u, theta), angle,
+                          virtual_z(u, theta))

@@ -85,7 +85,7 @@ def gate_row(spec: GateSpec, gate: CalibratedGate) -> dict:
         "A_theta_MHz": gate.amplitude * MHZ_PER_RAD_NS,
         "area_estimate_error": gate.amplitude / gate.first_estimate - 1.0,
         "rotation_angle_rad": gate.rotation_angle, "gate_error": gate.gate_error,
-        "internal_leakage": gate.internal_leakage,
+        "internal_leakage": gate.internal_leakage, "virtual_z_rad": gate.virtual_z_rad,
     }
 
 

@@ -1,6 +1,11 @@
-"""Helpers shared by the thin Snakemake scripts."""
+"""Helpers shared by the thin Snakemake scripts (imported first by each of them)."""
 
 import logging
+import sys
+from pathlib import Path
+
+# The checkout's own library first, so a workflow run uses the code beside it.
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))
 
 
 def logger(snakemake) -> logging.Logger:
