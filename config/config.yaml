@@ -47,7 +47,7 @@ calibration:
   xtol: 1.0e-6                  # convergence of (A_theta / first estimate, beta / ns)
 
 numerics:
-  levels: 3                     # levels kept per transmon (>= 3)
+  levels: 4                     # levels kept per transmon (>= 3; 4 converges Fig. 2 to < 1e-3)
   dt_ns: 0.2                    # step of the 4th-order Magnus propagator (convergence: tests)
 
 stroboscopic:                   # Figs 2 and S2

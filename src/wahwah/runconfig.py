@@ -26,7 +26,7 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
         return file_setting(parts, files, default_file)
 
     cfg = validate(config, "config", default_file, locate=where)
-    device = load_device_file(cfg["device"], cfg.get("device_overrides"))
+    device = load_device_file(cfg["device"], cfg["device_overrides"], where(["device_overrides"]))
     known = sorted(int(k) for k in device["bias_points"])
 
     def fail(parts: list, message: str):

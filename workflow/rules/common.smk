@@ -8,8 +8,18 @@ from snakemake.exceptions import WorkflowError
 from wahwah.configtools import ConfigError
 from wahwah.runconfig import validate_run_config
 
+
+
+def configfiles_by_precedence():
+    """Config files, lowest precedence first: `configfile:` then --configfile files."""
+    cli = [str(f) for f in workflow.overwrite_configfiles]
+    files = [str(f) for f in workflow.configfiles if str(f) not in cli] + cli
+    here = Path.cwd()
+    return [str(Path(f).relative_to(here)) if Path(f).is_relative_to(here) else f for f in files]
+
+
 try:
-    RUN, DEVICE_RAW = validate_run_config(config, workflow.configfiles or ["config/config.yaml"])
+    RUN, DEVICE_RAW = validate_run_config(config, configfiles_by_precedence())
 except ConfigError as exc:
     raise WorkflowError(f"invalid configuration: {exc}") from None
 config.update(RUN)
@@ -18,6 +28,12 @@ BIAS_POINTS = RUN["bias_points"]
 THETA_FILES = {"pi": "pi", "pi2": "pi/2"}  # file-name wildcard -> theta
 ALL_TARGETS = []  # each stage adds what `rule all` builds
 SCORECARD_PARTS = []  # each stage adds its scorecard rows (tidy CSV)
+
+
+def pulses_for_bias(bias):
+    """Pulse settings with only the Table S3 rows of one bias point (a narrow rerun trigger)."""
+    rows = [r for r in RUN["pulses"]["table"] if r["bias_point"] == int(bias)]
+    return {**RUN["pulses"], "table": rows}
 
 
 def src(*modules):

@@ -28,7 +28,7 @@ rule calibrate_gates:
         device=RUN["device"],
         overrides=RUN["device_overrides"],
         gate_times_ns=RUN["gate_times_ns"],
-        pulses=RUN["pulses"],
+        pulses=lambda wc: pulses_for_bias(wc.bias),
         calibration=RUN["calibration"],
         numerics=RUN["numerics"],
     log:

@@ -10,7 +10,8 @@ rule stroboscopic:
     params:
         device=RUN["device"],
         overrides=RUN["device_overrides"],
-        strobe=RUN["stroboscopic"],
+        strobe={k: v for k, v in RUN["stroboscopic"].items() if k != "phase_step_deg"},
+        phase_step_deg=lambda wc: RUN["stroboscopic"]["phase_step_deg"][THETA_FILES[wc.theta]],
         numerics=RUN["numerics"],
         theta=lambda wc: THETA_FILES[wc.theta],
     log:

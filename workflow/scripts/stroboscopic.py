@@ -16,7 +16,7 @@ s = p.strobe
 device = load_device(p.device, s["bias_point"], p.overrides)
 pair = driven_pair(device, "qa", p.numerics["levels"])
 gates = pd.read_csv(snakemake.input.gates)
-phase = np.deg2rad(s["phase_step_deg"][p.theta])
+phase = np.deg2rad(p.phase_step_deg)
 frames = []
 for envelope in ("drag", "wahwah"):
     row = select_gate(gates, tg_ns=float(s["tg_ns"]), target="qa", envelope=envelope, theta=p.theta,
@@ -29,4 +29,4 @@ for envelope in ("drag", "wahwah"):
     log.info("%s %s: final P2b = %.4f", envelope, p.theta, p2b)
     frames.append(frame)
 write_table(snakemake.output[0], pd.concat(frames, ignore_index=True),
-            {"theta": p.theta, **s, "numerics": p.numerics})
+            {"theta": p.theta, "phase_step_deg": p.phase_step_deg, **s, "numerics": p.numerics})

@@ -13,7 +13,7 @@ PANELS = [("qa", None, r"$Q_a$, DRAG (dashed) and Wah-Wah (solid)"),
 
 def plot(data: pd.DataFrame, theta: str, phase_step_deg: float):
     """Three panels as in the paper's Fig. 2 (b)-(d); returns the figure."""
-    fig, axes = plt.subplots(3, 1, figsize=(4.2, 6.6), sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(4.8, 6.6), sharex=True)
     for ax, (qubit, envelope, title) in zip(axes, PANELS):
         sel = data[data.qubit == qubit]
         for env in ([envelope] if envelope else ["drag", "wahwah"]):
@@ -24,7 +24,7 @@ def plot(data: pd.DataFrame, theta: str, phase_step_deg: float):
         ax.set_ylim(-0.03, 1.03)
         ax.set_ylabel("population")
         ax.set_title(title, fontsize=9)
-        ax.legend(loc="center right", ncol=1, frameon=False)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False)
     label = r"\pi" if theta == "pi" else r"\pi/2"
     axes[0].text(0.0, 1.25, rf"four $Q_a$ ${label}$ pulses, phases $\phi, 2\phi, 3\phi, 4\phi$, "
                  rf"$\phi={phase_step_deg:g}^\circ$", transform=axes[0].transAxes, fontsize=9)

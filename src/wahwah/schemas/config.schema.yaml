@@ -49,7 +49,7 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      levels: {type: integer, minimum: 3, maximum: 8, default: 3}
+      levels: {type: integer, minimum: 3, maximum: 8, default: 4}
       dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
   stroboscopic:
     type: object

@@ -1,0 +1,102 @@
+"""Bad input stops the run with one message naming the file, the key and what is allowed."""
+
+import copy
+
+import pytest
+import yaml
+
+from wahwah.configtools import ConfigError, deep_merge
+from wahwah.device import load_device
+from wahwah.runconfig import validate_run_config
+
+from conftest import DEVICE_FILE, ROOT
+
+BASE = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+BASE["device"] = str(DEVICE_FILE)
+
+
+def run_with(tmp_path, change=None, drop=None, device_text=None):
+    """Validate the default config with ``change`` deep-merged in a second file."""
+    cfg = copy.deepcopy(BASE)
+    if device_text is not None:
+        dev = tmp_path / "device.yaml"
+        dev.write_text(device_text)
+        cfg["device"] = str(dev)
+    base_file = tmp_path / "config.yaml"
+    base_file.write_text(yaml.safe_dump(cfg))
+    user_file = tmp_path / "user.yaml"
+    user_file.write_text(yaml.safe_dump(change or {}))
+    merged = deep_merge(cfg, change or {})
+    for key in drop or []:
+        merged.pop(key)
+    return validate_run_config(merged, [str(base_file), str(user_file)])
+
+
+CASES = [
+    ("unknown top-level key", {"gate_time_ns": [16]}, "user.yaml", "gate_time_ns", "allowed keys"),
+    ("unknown nested key", {"numerics": {"dt": 0.1}}, "user.yaml", "numerics.dt", "allowed keys"),
+    ("wrong type", {"gate_times_ns": ["16"]}, "user.yaml", "gate_times_ns[0]", "expected number"),
+    ("negative gate time", {"gate_times_ns": [-16]}, "user.yaml", "gate_times_ns[0]", "must be > 0"),
+    ("zero time step", {"numerics": {"dt_ns": 0}}, "user.yaml", "numerics.dt_ns", "must be > 0"),
+    ("too few levels", {"numerics": {"levels": 2}}, "user.yaml", "numerics.levels", "must be >= 3"),
+    ("unknown bias point", {"bias_points": [1, 7]}, "user.yaml", "bias_points[1]", "allowed: [1, 2, 3]"),
+    ("bad theta", {"pulses": {"table": [{"bias_point": 1, "tg_ns": 16, "target": "qa", "envelope": "drag",
+                                         "theta": "pi/4", "beta_ns": 0.6}]}},
+     "user.yaml", "pulses.table[0].theta", "allowed values"),
+    ("|Am| > 1", {"pulses": {"table": [{"bias_point": 1, "tg_ns": 16, "target": "qa", "envelope": "wahwah",
+                                        "theta": "pi", "Am": 1.2, "fm_MHz": 12.5, "beta_ns": 0.9}]}},
+     "user.yaml", "pulses.table[0].Am", "must be <= 1"),
+    ("strobe bias point not simulated", {"bias_points": [2]}, "config.yaml", "stroboscopic.bias_point",
+     "must be one of bias_points"),
+    ("T2 > 2 T1", {"device_overrides": {"transmons": {"qa": {"coherence": {"T2_echo_us": 16.0}}}}},
+     "with device_overrides from", "transmons.qa.coherence.T2_echo_us", "T2 <= 2*T1"),
+    ("coupling <= 0", {"device_overrides": {"drives": {"qa": {"couplings": {"qa": [0.0, 2.4], "qb": [0.5, 1.2]}}}}},
+     "user.yaml", "drives.qa.couplings.qa[0]", "must be > 0"),
+    ("positive anharmonicity", {"device_overrides": {"transmons": {"qa": {"anharmonicity_MHz": 367.0}}}},
+     "user.yaml", "transmons.qa.anharmonicity_MHz", "must be < 0"),
+    ("typo in device key", {"device_overrides": {"transmons": {"qa": {"f01_Ghz": 6.3}}}},
+     "user.yaml", "transmons.qa.f01_Ghz", "allowed keys"),
+]
+
+
+@pytest.mark.parametrize("name, change, file_part, key, allowed", CASES, ids=[c[0] for c in CASES])
+def test_bad_config_is_rejected_with_file_key_and_allowed(tmp_path, name, change, file_part, key, allowed):
+    with pytest.raises(ConfigError) as err:
+        run_with(tmp_path, change)
+    message = str(err.value)
+    assert file_part in message and f"'{key}'" in message and allowed in message, message
+
+
+def test_missing_key(tmp_path):
+    with pytest.raises(ConfigError, match=r"config.yaml: key 'numerics'.*required"):
+        run_with(tmp_path, drop=["numerics"])
+
+
+def test_device_file_missing(tmp_path):
+    with pytest.raises(ConfigError, match=r"nowhere\.yaml: device file does not exist"):
+        run_with(tmp_path, {"device": str(tmp_path / "nowhere.yaml")})
+
+
+def test_device_file_not_yaml(tmp_path):
+    with pytest.raises(ConfigError, match=r"device\.yaml: not valid YAML"):
+        run_with(tmp_path, device_text="transmons: [unclosed\n")
+
+
+def test_device_bias_point_incomplete(tmp_path):
+    text = DEVICE_FILE.read_text().replace("      f01_GHz: 6.636\n", "")
+    with pytest.raises(ConfigError, match=r"key 'bias_points.2.qb.f01_GHz': missing"):
+        run_with(tmp_path, device_text=text)
+
+
+def test_unknown_bias_point_for_library_users():
+    with pytest.raises(ConfigError, match=r"bias point 9 is not in the device file; allowed: \[1, 2, 3\]"):
+        load_device(DEVICE_FILE, 9)
+
+
+def test_default_config_is_valid_and_defaults_filled(tmp_path):
+    cfg, device = run_with(tmp_path)
+    assert cfg["numerics"]["levels"] == 4 and device["name"] == "vesterinen2014"
+    partial = copy.deepcopy(BASE)
+    del partial["calibration"]["xtol"]
+    filled, _ = validate_run_config(partial, [])
+    assert filled["calibration"]["xtol"] == 1e-6
