@@ -1,6 +1,11 @@
 # Shared set-up: validate the whole configuration before any job runs, and helpers.
+import os
 import sys
 from pathlib import Path
+
+# Parallelism comes from Snakemake jobs: keep BLAS single-threaded inside each job.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 

@@ -1,0 +1,85 @@
+"""The Snakemake workflow on the smoke config, driven through the Snakemake API.
+
+A copy of the workflow runs in a temporary folder: full build, a second run that does
+nothing, a single-figure target that builds only what it needs, a parameter change that
+reruns only what depends on it, and a bad config that stops before anything is written.
+"""
+
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+from snakemake.api import SnakemakeApi
+from snakemake.settings.enums import Quietness
+from snakemake.settings.types import (ConfigSettings, DAGSettings, OutputSettings,
+                                      ResourceSettings)
+
+from conftest import ROOT
+
+COPY = ["Snakefile", "workflow", "config", "src", "tests/config", "profiles"]
+
+
+def snakemake(workdir: Path, targets=(), configfiles=()) -> set[str]:
+    """Run the workflow; return the outputs it (re)built, relative to ``workdir``."""
+    updated: list[str] = []
+    files = [workdir / "tests/config/smoke.yaml", *configfiles]
+    with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+        wf = api.workflow(resource_settings=ResourceSettings(cores=2),
+                          config_settings=ConfigSettings(configfiles=files),
+                          snakefile=workdir / "Snakefile", workdir=workdir)
+        wf.dag(DAGSettings(targets=set(targets))).execute_workflow(executor="local", updated_files=updated)
+    return {str(Path(f)) for f in updated}
+
+
+def copy_workflow(dest: Path) -> Path:
+    """A copy of the workflow, config and library in ``dest`` (no results)."""
+    for item in COPY:
+        src, dst = ROOT / item, dest / item
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if src.is_dir():
+            shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy(src, dst)
+    return dest
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    return copy_workflow(tmp_path_factory.mktemp("workflow"))
+
+
+def test_single_figure_builds_only_what_it_needs(workdir):
+    built = snakemake(workdir, ["results/figures/fig2.pdf"])
+    assert "results/figures/fig2.pdf" in built and "results/strobe/pi.csv" in built
+    assert "results/gates/bias1.csv" in built
+    assert not {"results/figures/fig1.pdf", "results/figures/figS2.pdf", "results/strobe/pi2.csv",
+                "results/tables/scorecard.csv"} & built
+
+
+def test_full_build_then_nothing_to_do(workdir):
+    snakemake(workdir)
+    for name in ("fig1", "fig2", "figS2"):
+        for ext in ("pdf", "png", "csv"):
+            assert (workdir / f"results/figures/{name}.{ext}").stat().st_size > 0
+    assert (workdir / "results/tables/scorecard.csv").exists()
+    assert snakemake(workdir) == set()
+
+
+def test_parameter_change_reruns_only_dependents(workdir):
+    snakemake(workdir)
+    change = workdir / "phase.yaml"
+    change.write_text(yaml.safe_dump({"stroboscopic": {"phase_step_deg": {"pi": 200.0}}}))
+    built = snakemake(workdir, configfiles=[change])
+    assert {"results/strobe/pi.csv", "results/figures/fig2.pdf", "results/tables/scorecard.csv"} <= built
+    assert not {"results/gates/bias1.csv", "results/strobe/pi2.csv", "results/figures/fig1.pdf",
+                "results/figures/figS2.pdf", "results/device/bias1.json"} & built
+
+
+def test_bad_config_stops_before_any_result(tmp_path):
+    fresh = copy_workflow(tmp_path)
+    bad = fresh / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"numerics": {"dt_ns": -0.1}}))
+    with pytest.raises(Exception, match=r"bad\.yaml: key 'numerics\.dt_ns'"):
+        snakemake(fresh, configfiles=[bad])
+    assert not (fresh / "results").exists()
