@@ -47,11 +47,15 @@ def step_propagators(op: DrivenTransmon, shape: Shape, amplitude: float, dt_ns: 
 
 
 def chain(steps: np.ndarray) -> np.ndarray:
-    """Ordered product steps[-1] @ ... @ steps[0] by pairwise reduction."""
+    """Ordered product steps[-1] @ ... @ steps[0] by pairwise reduction (axis 0 is time).
+
+    Further leading axes (e.g. ensemble members) are carried along.
+    """
     steps = np.asarray(steps)
     while steps.shape[0] > 1:
         if steps.shape[0] % 2:
-            steps = np.concatenate([steps, np.eye(steps.shape[-1])[None]], axis=0)
+            pad = np.broadcast_to(np.eye(steps.shape[-1]), (1,) + steps.shape[1:])
+            steps = np.concatenate([steps, pad], axis=0)
         steps = steps[1::2] @ steps[0::2]
     return steps[0]
 

@@ -1,0 +1,145 @@
+"""Liouville-space propagators (superoperators) of one open transmon and their frame conjugations.
+
+Density matrices are vectorised by stacking columns (QuTiP's convention): index
+i + d*j holds rho_ij, so a superoperator S maps vec(rho) -> vec(E(rho)). A pulse is
+integrated with the same fourth-order commutator-free Magnus scheme as the unitaries
+(``propagate``), the Liouvillian L(t) = L0 + Omega_I Lx + Omega_Q Ly exponentiated with
+scipy's expm on stacks; ensemble members (quasi-static detunings) are a leading axis.
+Its accuracy is set by ``dt_ns`` from the convergence test against ``reference_superop``
+(QuTiP with tight ODE tolerances). Time in ns, rates in 1/ns, energies in rad/ns.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import qutip
+from scipy.linalg import expm
+
+from .decoherence import Noise, collapse_operators
+from .model import DrivenTransmon, number_operator
+from .propagate import _A1, _A2, _NODES, chain, n_steps
+from .pulses import Shape, rotate
+
+
+@dataclass(frozen=True)
+class OpenTransmon:
+    """Liouvillian pieces of one transmon under one carrier (d^2 x d^2 matrices, 1/ns).
+
+    l0[m]: free evolution, dissipators and the detuning of ensemble member m (M, D, D);
+    lx, ly: the terms that multiply Omega_I and Omega_Q.
+    """
+
+    l0: np.ndarray
+    lx: np.ndarray
+    ly: np.ndarray
+
+    @property
+    def levels(self) -> int:
+        return int(round(np.sqrt(self.lx.shape[-1])))
+
+
+def open_transmon(op: DrivenTransmon, noise: Noise, detunings: np.ndarray) -> OpenTransmon:
+    """Liouvillian pieces of ``op`` with ``noise``; member m adds detunings[m] * n to H."""
+    d = op.levels
+    c_ops = collapse_operators(noise, d)
+    n = qutip.Qobj(np.diag(number_operator(d)))
+    l0 = np.array([qutip.liouvillian(qutip.Qobj(op.h0) + float(dw) * n, c_ops).full() for dw in detunings])
+    lx = qutip.liouvillian(qutip.Qobj(op.hx)).full()
+    ly = qutip.liouvillian(qutip.Qobj(op.hy)).full()
+    return OpenTransmon(l0, lx, ly)
+
+
+def pulse_superop(ot: OpenTransmon, shape: Shape, amplitude: float, dt_ns: float) -> np.ndarray:
+    """Superoperator of a phase-0 pulse for every member (M, D, D), in the carrier frame."""
+    n = n_steps(shape.tg_ns, dt_ns)
+    h = shape.tg_ns / n
+    starts = np.arange(n) * h
+    gens = []
+    for node in _NODES:
+        omega_i, omega_q = amplitude * np.array(shape.unit_envelopes(starts + node * h))
+        drive = omega_i[:, None, None] * ot.lx + omega_q[:, None, None] * ot.ly  # (n, D, D)
+        gens.append(ot.l0[:, None] + drive[None])  # (M, n, D, D)
+    first = expm(h * (_A2 * gens[0] + _A1 * gens[1]))
+    second = expm(h * (_A1 * gens[0] + _A2 * gens[1]))
+    return chain(np.moveaxis(second @ first, 1, 0))
+
+
+def idle_superop(l0: np.ndarray, duration_ns: float) -> np.ndarray:
+    """exp(L0 t): exact free evolution of every member (M, D, D)."""
+    return expm(duration_ns * l0)
+
+
+def frame_phases(levels: int, angle_rad) -> np.ndarray:
+    """Diagonal of the superoperator rho -> D rho D^dagger, D = exp(i angle n) (..., d^2).
+
+    Column stacking: entry i + d*j is exp(i angle (n_i - n_j)).
+    """
+    n = number_operator(levels)
+    diff = (n[:, None] - n[None, :]).T.reshape(-1)  # index i + d*j -> n_i - n_j
+    return np.exp(1j * np.multiply.outer(np.asarray(angle_rad, dtype=float), diff))
+
+
+def with_phase(s: np.ndarray, angle_rad) -> np.ndarray:
+    """P S P^dagger with P = frame_phases(angle): the pulse with drive phase ``angle``.
+
+    Also a start-time offset against another carrier (angle = (w_k - w_c) t0) and a
+    virtual Z. Dissipators and detunings commute with n, so the cached S serves all.
+    ``angle_rad`` broadcasts against the leading axes of ``s``.
+    """
+    p = frame_phases(int(round(np.sqrt(s.shape[-1]))), angle_rad)
+    return p[..., :, None] * s * p[..., None, :].conj()
+
+
+def to_own_frame(s_carrier: np.ndarray, offset_rad_ns: float, tg_ns: float) -> np.ndarray:
+    """A pulse's superoperator in its transmon's own frame, from its carrier frame.
+
+    rho_own(t) = V(t) rho_c(t) V(t)^dagger with V(t) = exp(i (w_k - w_c) n t), equal at
+    t = 0; hence S_own = Ad V(tg) S_c. ``offset_rad_ns`` is w_k - w_c.
+    """
+    p = frame_phases(int(round(np.sqrt(s_carrier.shape[-1]))), offset_rad_ns * tg_ns)
+    return p[:, None] * s_carrier
+
+
+def vec(rho: np.ndarray) -> np.ndarray:
+    """Column-stacked vector of a density matrix (..., d, d) -> (..., d^2)."""
+    return np.swapaxes(rho, -1, -2).reshape(rho.shape[:-2] + (-1,))
+
+
+def unvec(v: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`vec`."""
+    d = int(round(np.sqrt(v.shape[-1])))
+    return np.swapaxes(v.reshape(v.shape[:-1] + (d, d)), -1, -2)
+
+
+def reference_superop(op: DrivenTransmon, noise: Noise, detuning: float, drive, tg_ns: float,
+                      atol: float = 1e-12, rtol: float = 1e-11) -> np.ndarray:
+    """Slow direct integration with QuTiP (adaptive ODE, tight tolerances), (D, D).
+
+    ``drive(t) -> (Omega_I, Omega_Q)`` in rad/ns, so explicit carrier terms can be tested.
+    """
+    n = qutip.Qobj(np.diag(number_operator(op.levels)))
+
+    def coeff(which):
+        return lambda t: float(drive(t)[which])
+
+    ham = qutip.QobjEvo([qutip.Qobj(op.h0) + detuning * n, [qutip.Qobj(op.hx), coeff(0)],
+                         [qutip.Qobj(op.hy), coeff(1)]])
+    opts = {"atol": atol, "rtol": rtol, "max_step": tg_ns / 400, "nsteps": 10**7}
+    return qutip.propagator(ham, tg_ns, c_ops=collapse_operators(noise, op.levels), options=opts).full()
+
+
+def shape_drive(shape: Shape, amplitude: float, phase_rad: float = 0.0, offset_rad_ns: float = 0.0,
+                t0_ns: float = 0.0):
+    """(Omega_I, Omega_Q)(t) of a pulse started at t0, seen from a frame offset w_k - w_c.
+
+    The complex drive (I + iQ)(t - t0) exp(i (phase + offset t)) (config/README.md, frames).
+    """
+
+    def drive(t):
+        i, q = shape.unit_envelopes(np.array([t - t0_ns]))
+        i, q = rotate(amplitude * i, amplitude * q, phase_rad + offset_rad_ns * t)
+        return i[0], q[0]
+
+    return drive
