@@ -57,3 +57,28 @@ stroboscopic:                   # Figs 2 and S2
   n_pulses: 4
   phase_step_deg: {pi: 237.0, pi/2: 319.0}
   pulse_parameters: paper       # paper: Table S3 beta, A calibrated; calibrated: (A, beta) calibrated
+
+decoherence:                    # open-system engine, Table S2 coherence, virtual Z, idling
+  bias_point: 1                 # bias point of the coherence, virtual-Z and idling experiments
+  tg_ns: 16                     # gate time of the pulses they use
+  pulse_parameters: paper       # which gates.csv rows: paper (Table S3 beta) or calibrated
+  superop_dt_ns: 0.2            # Magnus step of pulse superoperators (convergence: tests)
+  t_max_us: 4.0                 # longest sequence: sets the quasi-static quadrature nodes
+  quadrature_tol: 1.0e-4        # tolerated error of the quasi-static dephasing factor up to t_max_us
+  cache_dir: results/superops/cache   # hash-keyed superoperator cache
+  coherence:
+    points: 81                  # free times per experiment
+    ramsey_span: 3.0            # Ramsey window / Table S2 T2Ramsey
+    echo_span: 3.0              # echo window / Table S2 T2echo
+    fringes: 6                  # artificial-detuning periods across the Ramsey window
+  virtual_z:
+    n_max: 8                    # driven pulses n = 0 ... n_max inside the echo
+    buffer_ns: 2.0              # buffer after each driven pulse
+    axes: [x, y]                # rotation axes of the driven pulses
+    qb_drive_coupling_to_qa: derived   # derived (Rabi table) | fitted (9.3 deg per pi) | a number
+    coupling_scan: {min: 0.25, max: 2.5, points: 10}   # lambda_1 of the omega_01^b drive on Q_a
+    optima_table: null          # path of wahwah_optima.csv: adds 'optimised' Wah-Wah rows
+  idling:
+    transmon: qb
+    t_max_us: 4.0
+    points: 81

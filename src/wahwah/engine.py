@@ -19,6 +19,7 @@ import numpy as np
 from .cache import cached_arrays
 from .decoherence import Noise, ensemble, noise_from_table, nodes_needed
 from .device import TRANSMONS, TWO_PI, Device
+from .gateset import gate_from_row
 from .model import driven_transmon
 from .pulses import Shape
 from .superop import idle_superop, open_transmon, pulse_superop, to_own_frame, vec, unvec, with_phase
@@ -149,3 +150,15 @@ class Register:
     def rho(self, transmon: str) -> np.ndarray:
         """Ensemble-averaged density matrix (d, d) of ``transmon`` in its qubit frame."""
         return unvec(self.system.weights[transmon] @ self.v[transmon])
+
+
+def row_superops(system: OpenSystem, row, cache_dir=None) -> GateSuperops:
+    """Superoperators of a row of the gates table (its carrier is its target's f01)."""
+    shape, amplitude = gate_from_row(row)
+    return gate_superops(system, shape, amplitude, str(row["target"]), cache_dir)
+
+
+def system_from_settings(device: Device, numerics: dict, settings: dict) -> OpenSystem:
+    """The open system of a run: ``settings`` is the config's ``decoherence`` section."""
+    return open_system(device, numerics["levels"], settings["superop_dt_ns"], settings["t_max_us"],
+                       settings["quadrature_tol"])

@@ -57,4 +57,18 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
             if (strobe["bias_point"], float(strobe["tg_ns"]), "qa", env, theta) not in counts:
                 fail(["pulses", "table"], f"needs a row for the {env} {theta} Q_a pulse at bias point "
                      f"{strobe['bias_point']}, tg_ns {strobe['tg_ns']} (used by Figs. 2 and S2)")
+    dec = cfg["decoherence"]
+    if dec["bias_point"] not in cfg["bias_points"]:
+        fail(["decoherence", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
+    if float(dec["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
+        fail(["decoherence", "tg_ns"], f"must be one of gate_times_ns {cfg['gate_times_ns']}")
+    for theta in ("pi", "pi/2"):
+        if (dec["bias_point"], float(dec["tg_ns"]), "qa", "wahwah", theta) not in counts:
+            fail(["pulses", "table"], f"needs a row for the wahwah {theta} Q_a pulse at bias point "
+                 f"{dec['bias_point']}, tg_ns {dec['tg_ns']} (used by the virtual-Z calibration)")
+    scan = dec["virtual_z"]["coupling_scan"]
+    if scan["min"] >= scan["max"]:
+        fail(["decoherence", "virtual_z", "coupling_scan", "max"], "must exceed coupling_scan.min")
+    if dec["idling"]["t_max_us"] > dec["t_max_us"]:
+        fail(["decoherence", "idling", "t_max_us"], f"must not exceed decoherence.t_max_us = {dec['t_max_us']}")
     return cfg, device

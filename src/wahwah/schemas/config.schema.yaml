@@ -66,3 +66,58 @@ properties:
           pi: {type: number, default: 237.0}
           pi/2: {type: number, default: 319.0}
       pulse_parameters: {type: string, enum: [paper, calibrated], default: paper}
+  decoherence:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      bias_point: {type: integer, default: 1}
+      tg_ns: {$ref: "#/$defs/positive", default: 16}
+      pulse_parameters: {type: string, enum: [paper, calibrated], default: paper}
+      superop_dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
+      t_max_us: {$ref: "#/$defs/positive", default: 4.0}
+      quadrature_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4}
+      cache_dir: {type: string, default: results/superops/cache}
+      coherence:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          points: {type: integer, minimum: 11, default: 81}
+          ramsey_span: {$ref: "#/$defs/positive", default: 3.0}
+          echo_span: {$ref: "#/$defs/positive", default: 3.0}
+          fringes: {$ref: "#/$defs/positive", default: 6}
+      virtual_z:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_max: {type: integer, minimum: 2, default: 8}
+          buffer_ns: {type: number, minimum: 0, default: 2.0}
+          axes:
+            type: array
+            minItems: 1
+            items: {type: string, enum: [x, y]}
+            default: [x, y]
+          qb_drive_coupling_to_qa:
+            oneOf:
+              - {type: string, enum: [derived, fitted]}
+              - {type: number, exclusiveMinimum: 0}
+            default: derived
+          coupling_scan:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              min: {$ref: "#/$defs/positive", default: 0.25}
+              max: {$ref: "#/$defs/positive", default: 2.5}
+              points: {type: integer, minimum: 2, default: 10}
+          optima_table: {type: [string, "null"], default: null}
+      idling:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          transmon: {type: string, enum: [qa, qb], default: qb}
+          t_max_us: {$ref: "#/$defs/positive", default: 4.0}
+          points: {type: integer, minimum: 2, default: 81}

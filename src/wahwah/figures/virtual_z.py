@@ -1,0 +1,40 @@
+"""Figure ``virtual_z``: induced spectator phase against the number of driven pulses, and the coupling scan."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import pandas as pd
+
+LABELS = {("qb", "qa"): r"$Q_b$ under $Q_a$", ("qa", "qb"): r"$Q_a$ under $Q_b$"}
+MARKERS = {"x": "o", "y": "x"}
+
+
+def plot(traces: pd.DataFrame, table: pd.DataFrame, scan: pd.DataFrame, coupling: dict):
+    """Phase vs n for each pair, one line per pulse type and axis; Q_a phase per pi vs lambda_1."""
+    fig, axes = plt.subplots(1, 3, figsize=(9.5, 3.2))
+    for ax, (pair, label) in zip(axes[:2], LABELS.items()):
+        sel = traces[(traces.spectator == pair[0]) & (traces.driven == pair[1])]
+        for (env, th, params), grp in sel.groupby(["envelope", "theta", "parameters"]):
+            row = table[(table.spectator == pair[0]) & (table.envelope == env) & (table.theta == th)
+                        & (table.parameters == params)].iloc[0]
+            paper = "" if pd.isna(row.paper_deg_per_pulse) else f", paper {row.paper_deg_per_pulse:g}"
+            line = None
+            for axis, d in grp.groupby("axis"):
+                line = ax.plot(d.n, d.phase_deg, marker=MARKERS[axis], ls="-" if axis == "x" else ":", ms=4,
+                               color=line[0].get_color() if line else None,
+                               label=f"{env} {th} {params}: {row.phase_deg_per_pulse:.1f}$^\\circ$/pulse{paper}"
+                               if axis == "x" else None)
+        ax.set_title(label + " pulses (o: x axis, x: y axis)", fontsize=8)
+        ax.set_xlabel("number of driven pulses $n$")
+        ax.set_ylabel("induced phase (deg)")
+        ax.legend(frameon=False, fontsize=6)
+    ax = axes[2]
+    ax.plot(scan.lambda1_qb_drive_on_qa, scan.qa_phase_deg_per_pulse, "o-", ms=3)
+    ax.axhline(coupling["target_deg_per_pi"], color="0.5", ls="--", lw=0.8, label="paper 9.3$^\\circ$")
+    ax.axvline(coupling["derived"], color="#2ca02c", lw=0.8, label=f"derived $\\lambda_1$ = {coupling['derived']:.2f}")
+    ax.axvline(coupling["fitted"], color="#d62728", lw=0.8, label=f"fitted $\\lambda_1$ = {coupling['fitted']:.3f}")
+    ax.set_xlabel(r"$\lambda_1$ of the $\omega_{01}^b$ drive on $Q_a$")
+    ax.set_ylabel(r"$Q_a$ phase per $Q_b$ DRAG $\pi$ (deg)")
+    ax.legend(frameon=False, fontsize=6)
+    fig.tight_layout()
+    return fig

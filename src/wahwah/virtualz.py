@@ -1,0 +1,153 @@
+"""Virtual-Z calibration: the phase one carrier's pulses induce in the other transmon.
+
+The paper's procedure: an echo on the spectator (pi/2, wait, pi, wait, pi/2, its own
+calibrated DRAG pulses about x) with n = 0 ... N consecutive pulses of the driven
+carrier about ``axis`` (each followed by a buffer t_b) at the start of the second wait; both waits last
+N (t_g + t_b), so the echo refocuses the quasi-static detuning and the total time is fixed.
+The final pi/2, at four phases, turns the spectator's phase into population differences:
+phase = atan2(P1(+pi/2) - P1(-pi/2), P1(0) - P1(pi)) relative to n = 0, unwrapped. The
+induced phase per pulse is the slope of a linear fit in n, in the sign convention of
+Rz(alpha) = exp(-i alpha sigma_z / 2) on the spectator (a compensating virtual Z is -alpha).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import brentq
+
+from .coherence import ground
+from .engine import GateSuperops, OpenSystem, Register, gate_superops, row_superops
+from .gateset import select_gate
+from .pulses import Shape
+
+AXES = {"x": 0.0, "y": np.pi / 2}
+
+
+def echo_phases(system: OpenSystem, spectator: str, half: GateSuperops, full: GateSuperops,
+                driven: GateSuperops, n_max: int, buffer_ns: float, axis_rad: float) -> np.ndarray:
+    """Spectator phase (rad, unwrapped, 0 at n = 0) for n = 0 ... n_max driven pulses."""
+    wait = n_max * (driven.tg_ns + buffer_ns)
+    phases = []
+    for n in range(n_max + 1):
+        p1 = []
+        for readout in (0.0, np.pi / 2, np.pi, 1.5 * np.pi):
+            reg = Register(system, {spectator: ground(system.levels)})
+            reg.pulse(half).idle(wait).pulse(full)
+            for _ in range(n):
+                reg.pulse(driven, axis_rad).idle(buffer_ns)
+            reg.idle(wait - n * (driven.tg_ns + buffer_ns)).pulse(half, readout)
+            p1.append(np.real(reg.rho(spectator)[1, 1]))
+        phases.append(np.arctan2(p1[1] - p1[3], p1[0] - p1[2]))
+    phases = np.unwrap(np.array(phases))
+    return phases - phases[0]
+
+
+def phase_per_pulse(phases: np.ndarray) -> tuple[float, float]:
+    """(slope in rad per pulse, rms residual in rad) of a straight-line fit in n."""
+    n = np.arange(len(phases))
+    coef = np.polyfit(n, phases, 1)
+    return float(coef[0]), float(np.sqrt(np.mean((np.polyval(coef, n) - phases) ** 2)))
+
+
+def with_coupling(system: OpenSystem, drive: str, transmon: str, lambda1: float) -> OpenSystem:
+    """A copy of ``system`` whose ``drive`` couples to ``transmon`` with lambda_1 (ratio lambda_2/lambda_1 kept)."""
+    dev = system.device
+    old = list(dev.couplings[drive][transmon])
+    couplings = {d: dict(c) for d, c in dev.couplings.items()}
+    couplings[drive][transmon] = [lambda1 * x / old[0] for x in old]
+    return replace(system, device=replace(dev, couplings=couplings), _idle_l0={})
+
+
+def fit_coupling(phase_of, target_deg: float, bracket: tuple[float, float]) -> float:
+    """lambda_1 in ``bracket`` with |phase_of(lambda_1)| = target (deg per pulse), by root finding."""
+    return float(brentq(lambda lam: abs(phase_of(lam)) - target_deg, *bracket, xtol=1e-6))
+
+
+def optimised_gates(optima: pd.DataFrame, bias_point: int, tg_ns: float, sigma_over_tg: float,
+                    edge_offset: bool) -> dict[str, tuple[Shape, float]]:
+    """theta -> (shape, amplitude rad/ns) of the optimised Wah-Wah pulses of an optima table.
+
+    Columns used: bias_point, tg_ns, theta, Am_opt, fm_MHz_opt, beta_ns_opt, A_theta_MHz_opt.
+    """
+    sel = optima[(optima.bias_point == bias_point) & np.isclose(optima.tg_ns, tg_ns)]
+    out = {}
+    for _, r in sel.iterrows():
+        shape = Shape(float(tg_ns), float(r.Am_opt), float(r.fm_MHz_opt), float(r.beta_ns_opt),
+                      sigma_ns=sigma_over_tg * tg_ns, edge_offset=edge_offset)
+        out[str(r.theta)] = (shape, 2 * np.pi * 1e-3 * float(r.A_theta_MHz_opt))
+    return out
+
+
+# (spectator, driven, envelope, theta) -> phase the paper measured (deg per pulse); None: not quoted
+PAPER_DEG = {("qb", "qa", "wahwah", "pi/2"): 8.2, ("qb", "qa", "wahwah", "pi"): 38.0,
+             ("qa", "qb", "drag", "pi/2"): 2.5, ("qa", "qb", "drag", "pi"): 9.3,
+             ("qb", "qa", "drag", "pi/2"): None, ("qb", "qa", "drag", "pi"): None}
+TARGET_PI_DEG = 9.3  # Q_a phase per Q_b DRAG pi pulse: the fitted coupling reproduces it
+
+
+class VirtualZRun:
+    """The calibration at one bias point and gate time, gates from a gates table.
+
+    ``gate(target, envelope, theta)`` gives the cached superoperators of a gates-table
+    row with the run's parameters; pulses outside the table come as (shape, amplitude).
+    """
+
+    def __init__(self, system: OpenSystem, gates: pd.DataFrame, keys: dict, settings: dict, cache_dir=None):
+        self.system, self.settings, self.cache_dir = system, settings, cache_dir
+        self._row = lambda s, target, envelope, theta: row_superops(
+            s, select_gate(gates, target=target, envelope=envelope, theta=theta, **keys), cache_dir)
+        self._pulse = lambda s, shape, amp, carrier: gate_superops(s, shape, amp, carrier, cache_dir)
+
+    def phases(self, system: OpenSystem, spectator: str, driven: GateSuperops, axis: str) -> np.ndarray:
+        half = self._row(system, spectator, "drag", "pi/2")
+        full = self._row(system, spectator, "drag", "pi")
+        return echo_phases(system, spectator, half, full, driven, self.settings["n_max"],
+                           self.settings["buffer_ns"], AXES[axis])
+
+    def qa_phase_deg(self, lambda1: float, theta: str = "pi", axis: str = "x") -> float:
+        """Q_a phase (deg) per Q_b DRAG pulse with the omega_01^b drive coupling lambda_1 to Q_a."""
+        s = with_coupling(self.system, "qb", "qa", lambda1)
+        return float(np.rad2deg(phase_per_pulse(self.phases(s, "qa", self._row(s, "qb", "drag", theta), axis))[0]))
+
+    def run(self, optimised: dict | None = None) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, dict]:
+        """(virtual_z table, phase-vs-n traces, Q_a phase vs coupling scan, coupling summary)."""
+        cfg = self.settings
+        derived = float(self.system.device.couplings["qb"]["qa"][0])
+        scan_l = np.linspace(cfg["coupling_scan"]["min"], cfg["coupling_scan"]["max"], cfg["coupling_scan"]["points"])
+        scan = pd.DataFrame({"lambda1_qb_drive_on_qa": scan_l, "theta": "pi",
+                             "qa_phase_deg_per_pulse": [self.qa_phase_deg(l) for l in scan_l]})
+        fitted = fit_coupling(self.qa_phase_deg, TARGET_PI_DEG, (cfg["coupling_scan"]["min"], cfg["coupling_scan"]["max"]))
+        choice = cfg["qb_drive_coupling_to_qa"]
+        used = {"derived": derived, "fitted": fitted}.get(choice, choice)
+        coupling = {"derived": derived, "fitted": fitted, "used": float(used), "choice": choice,
+                    "target_deg_per_pi": TARGET_PI_DEG, "lambda2_over_lambda1": float(
+                        self.system.device.couplings["qb"]["qa"][1] / derived)}
+        with_used = with_coupling(self.system, "qb", "qa", float(used))
+        cases = [(spec, drv, env, th, "paper" if cfg.get("pulse_parameters", "paper") == "paper" else "calibrated", None)
+                 for (spec, drv, env, th) in PAPER_DEG]
+        for th, (shape, amp) in (optimised or {}).items():
+            cases.append(("qb", "qa", "wahwah", th, "optimised", (shape, amp)))
+        rows, traces = [], []
+        for spec, drv, env, th, params, pulse in cases:
+            system = with_used if spec == "qa" else self.system
+            gate = self._pulse(system, *pulse, drv) if pulse else self._row(system, drv, env, th)
+            per_axis = {}
+            for axis in cfg["axes"]:
+                ph = self.phases(system, spec, gate, axis)
+                per_axis[axis] = phase_per_pulse(ph)
+                traces.append(pd.DataFrame({"spectator": spec, "driven": drv, "envelope": env, "theta": th,
+                                            "parameters": params, "axis": axis, "n": np.arange(len(ph)),
+                                            "phase_deg": np.rad2deg(ph)}))
+            slopes = [np.rad2deg(v[0]) for v in per_axis.values()]
+            paper = PAPER_DEG.get((spec, drv, env, th))
+            rows.append({"spectator": spec, "driven": drv, "envelope": env, "theta": th, "parameters": params,
+                         "phase_deg_per_pulse": float(np.mean(slopes)),
+                         "paper_deg_per_pulse": np.nan if paper is None else paper,
+                         **{f"phase_{a}_deg_per_pulse": np.rad2deg(v[0]) for a, v in per_axis.items()},
+                         "axis_spread_deg": float(np.ptp(slopes)),
+                         "linear_fit_rms_deg": float(max(np.rad2deg(v[1]) for v in per_axis.values())),
+                         "lambda1_qb_drive_on_qa": float(system.device.couplings["qb"]["qa"][0])})
+        return pd.DataFrame(rows), pd.concat(traces, ignore_index=True), scan, coupling

@@ -1,0 +1,30 @@
+"""Simulated Ramsey and echo of both transmons, fitted (Table S2)."""
+
+import pandas as pd
+
+from common import logger
+from wahwah.coherence import coherence_experiments
+from wahwah.device import TRANSMONS, load_device
+from wahwah.engine import row_superops, system_from_settings
+from wahwah.gateset import select_gate
+from wahwah.io import write_table
+
+log = logger(snakemake)
+p = snakemake.params
+s = p.settings
+device = load_device(p.device, s["bias_point"], p.overrides)
+system = system_from_settings(device, p.numerics, s)
+gates = pd.read_csv(snakemake.input.gates)
+traces, results = [], []
+for k in TRANSMONS:
+    keys = dict(tg_ns=float(s["tg_ns"]), target=k, envelope="drag", parameters=s["pulse_parameters"])
+    half = row_superops(system, select_gate(gates, theta="pi/2", **keys), s["cache_dir"])
+    full = row_superops(system, select_gate(gates, theta="pi", **keys), s["cache_dir"])
+    frame, result = coherence_experiments(system, k, half, full, s["coherence"])
+    log.info("%s", result)
+    traces.append(frame)
+    results.append(result)
+meta = {"settings": s, "noise": {k: system.noise[k].as_dict() for k in TRANSMONS},
+        "members": {k: len(system.weights[k]) for k in TRANSMONS}}
+write_table(snakemake.output.traces, pd.concat(traces, ignore_index=True), meta)
+write_table(snakemake.output.t2, pd.DataFrame(results), meta)

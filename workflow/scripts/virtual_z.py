@@ -1,0 +1,30 @@
+"""Virtual-Z calibration: induced phases per pulse, the coupling scan and the fitted coupling."""
+
+import pandas as pd
+
+from common import logger
+from wahwah.device import load_device
+from wahwah.engine import system_from_settings
+from wahwah.io import write_json, write_table
+from wahwah.virtualz import VirtualZRun, optimised_gates
+
+log = logger(snakemake)
+p = snakemake.params
+s = p.settings
+device = load_device(p.device, s["bias_point"], p.overrides)
+system = system_from_settings(device, p.numerics, s)
+gates = pd.read_csv(snakemake.input.gates)
+keys = dict(tg_ns=float(s["tg_ns"]), parameters=s["pulse_parameters"])
+vz = {**s["virtual_z"], "pulse_parameters": s["pulse_parameters"]}
+optimised = None
+if s["virtual_z"]["optima_table"]:
+    optimised = optimised_gates(pd.read_csv(snakemake.input.optima), s["bias_point"], s["tg_ns"],
+                                p.pulses["sigma_over_tg"], p.pulses["edge_offset"])
+    log.info("optimised Wah-Wah pulses: %s", sorted(optimised))
+table, traces, scan, coupling = VirtualZRun(system, gates, keys, vz, s["cache_dir"]).run(optimised)
+log.info("\n%s\ncoupling %s", table.to_string(), coupling)
+meta = {"settings": s}
+write_table(snakemake.output.table, table, meta)
+write_table(snakemake.output.traces, traces, meta)
+write_table(snakemake.output.scan, scan, meta)
+write_json(snakemake.output.coupling, coupling)
