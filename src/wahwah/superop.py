@@ -114,8 +114,8 @@ def unvec(v: np.ndarray) -> np.ndarray:
 
 
 def reference_superop(op: DrivenTransmon, noise: Noise, detuning: float, drive, tg_ns: float,
-                      atol: float = 1e-12, rtol: float = 1e-11) -> np.ndarray:
-    """Slow direct integration with QuTiP (adaptive ODE, tight tolerances), (D, D).
+                      atol: float = 1e-12, rtol: float = 1e-11, t0_ns: float = 0.0) -> np.ndarray:
+    """Slow direct integration from t0 to t0 + tg with QuTiP (adaptive ODE, tight tolerances), (D, D).
 
     ``drive(t) -> (Omega_I, Omega_Q)`` in rad/ns, so explicit carrier terms can be tested.
     """
@@ -127,7 +127,8 @@ def reference_superop(op: DrivenTransmon, noise: Noise, detuning: float, drive, 
     ham = qutip.QobjEvo([qutip.Qobj(op.h0) + detuning * n, [qutip.Qobj(op.hx), coeff(0)],
                          [qutip.Qobj(op.hy), coeff(1)]])
     opts = {"atol": atol, "rtol": rtol, "max_step": tg_ns / 400, "nsteps": 10**7}
-    return qutip.propagator(ham, tg_ns, c_ops=collapse_operators(noise, op.levels), options=opts).full()
+    props = qutip.propagator(ham, [t0_ns, t0_ns + tg_ns], c_ops=collapse_operators(noise, op.levels), options=opts)
+    return props[-1].full()
 
 
 def shape_drive(shape: Shape, amplitude: float, phase_rad: float = 0.0, offset_rad_ns: float = 0.0,

@@ -1,0 +1,46 @@
+"""Shared fixtures: the paper's device at bias point 1 and its open system."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from wahwah.device import load_device
+from wahwah.engine import open_system
+from wahwah.gates import calibrate
+from wahwah.model import driven_transmon
+from wahwah.pulses import THETAS, Shape
+
+ROOT = Path(__file__).resolve().parents[1]
+DEVICE_FILE = ROOT / "config" / "devices" / "vesterinen2014.yaml"
+LEVELS, DT = 3, 0.2
+
+
+@pytest.fixture(scope="session")
+def device():
+    return load_device(DEVICE_FILE, 1)
+
+
+@pytest.fixture(scope="session")
+def system(device):
+    return open_system(device, LEVELS, DT, 4.0, 1e-4)
+
+
+@pytest.fixture(scope="session")
+def pulses(device):
+    """Calibrated 16 ns pulses of Table S3 (beta fixed, A calibrated): name -> (shape, amplitude, carrier)."""
+    table = {("qa", "wahwah", "pi"): (0.9, 12.5, 0.9), ("qa", "wahwah", "pi/2"): (0.9, 25.0, 1.85),
+             ("qa", "drag", "pi"): (0.0, 0.0, 0.6), ("qa", "drag", "pi/2"): (0.0, 0.0, 0.6),
+             ("qb", "drag", "pi"): (0.0, 0.0, 0.7), ("qb", "drag", "pi/2"): (0.0, 0.0, 0.7)}
+    out = {}
+    for (target, env, theta), (am, fm, beta) in table.items():
+        op = driven_transmon(device, target, target, LEVELS)
+        gate = calibrate(op, Shape(16.0, am, fm, beta), THETAS[theta], device.lambdas(target, target, LEVELS)[0],
+                         DT, fix_beta=True)
+        out[(target, env, theta)] = (gate.shape, gate.amplitude, target)
+    return out
+
+
+@pytest.fixture(scope="session")
+def rng():
+    return np.random.default_rng(20140601)
