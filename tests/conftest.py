@@ -42,5 +42,16 @@ def pulses(device):
 
 
 @pytest.fixture(scope="session")
+def qb_calibrated(device):
+    """Q_b DRAG pi and pi/2 with A and beta calibrated: theta -> (shape, amplitude, carrier)."""
+    op = driven_transmon(device, "qb", "qb", LEVELS)
+    out = {}
+    for theta in ("pi", "pi/2"):
+        gate = calibrate(op, Shape(16.0, 0.0, 0.0, 0.3), THETAS[theta], device.lambdas("qb", "qb", LEVELS)[0], DT)
+        out[theta] = (gate.shape, gate.amplitude, "qb")
+    return out
+
+
+@pytest.fixture(scope="session")
 def rng():
     return np.random.default_rng(20140601)
