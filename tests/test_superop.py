@@ -163,3 +163,11 @@ def test_frame_phases_match_conjugation(rng):
     rho = rng.normal(size=(3, 3)) + 1j * rng.normal(size=(3, 3))
     d = np.diag(np.exp(1j * 0.7 * np.arange(3)))
     assert np.allclose(frame_phases(3, 0.7) * vec(rho), vec(d @ rho @ d.conj().T))
+
+
+def test_fast_idle_equals_expm(system):
+    for k in ("qa", "qb"):
+        for t in (0.0, 2.0, 123.0, 4000.0):
+            fast = system.idle(k, t)
+            exact = idle_superop(system.open_transmon(k, k).l0, t)
+            assert np.abs(fast - exact).max() < 1e-10

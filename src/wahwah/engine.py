@@ -50,10 +50,22 @@ class OpenSystem:
                              self.noise[transmon], self.detunings[transmon])
 
     def idle(self, transmon: str, duration_ns: float) -> np.ndarray:
-        """Free evolution of every member in the qubit frame (M, D, D), exact."""
+        """Free evolution of every member in the qubit frame (M, D, D), exact.
+
+        exp(L0 t) from the eigendecomposition of L0 (computed once per transmon): with
+        separate collapse operators per transition the coherences decay independently
+        and the population block is triangular with distinct rates, so L0 is
+        diagonalisable; where its eigenvectors are ill-conditioned expm is used instead.
+        """
         if transmon not in self._idle_l0:
-            self._idle_l0[transmon] = self.open_transmon(transmon, transmon).l0
-        return idle_superop(self._idle_l0[transmon], duration_ns)
+            l0 = self.open_transmon(transmon, transmon).l0
+            w, v = np.linalg.eig(l0)
+            ok = bool(np.all(np.linalg.cond(v) < 1e6))
+            self._idle_l0[transmon] = (l0, w, v, np.linalg.inv(v) if ok else None)
+        l0, w, v, vinv = self._idle_l0[transmon]
+        if vinv is None:
+            return idle_superop(l0, duration_ns)
+        return (v * np.exp(w * duration_ns)[:, None, :]) @ vinv
 
     def inputs(self, transmon: str, carrier: str) -> dict:
         """Everything a pulse superoperator of ``transmon`` under ``carrier`` depends on."""
