@@ -2,7 +2,8 @@
 
 The key is the SHA-256 of the inputs as canonical JSON (sorted keys, floats written with
 full precision) together with the package version, so a changed input recomputes and an
-unchanged one loads. Files: ``<cache_dir>/<key>.npz`` with the inputs as metadata.
+unchanged one loads. Callers add ``source_digest`` of the modules that compute the
+arrays to their inputs, so that a code change recomputes too. Files: ``<cache_dir>/<key>.npz`` with the inputs as metadata.
 """
 
 from __future__ import annotations
@@ -16,6 +17,14 @@ import numpy as np
 
 from . import __version__
 from .io import _jsonable, read_arrays, write_arrays
+
+
+def source_digest(*modules) -> str:
+    """SHA-256 (16 hex digits) of the source files of ``modules``."""
+    h = hashlib.sha256()
+    for m in modules:
+        h.update(Path(m.__file__).read_bytes())
+    return h.hexdigest()[:16]
 
 
 def input_key(inputs: dict) -> str:

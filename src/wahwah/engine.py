@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .cache import cached_arrays
+from . import decoherence, model, propagate, pulses, superop
+from .cache import cached_arrays, source_digest
 from .decoherence import Noise, ensemble, noise_from_table, nodes_needed
 from .device import TRANSMONS, TWO_PI, Device
 from .gateset import gate_from_row
@@ -74,7 +75,8 @@ class OpenSystem:
                 "energies_rad_ns": np.real(np.diag(op.h0)).tolist(),
                 "lambdas": self.device.lambdas(carrier, transmon, self.levels).tolist(),
                 "offset_rad_ns": self.offset(transmon, carrier), "noise": self.noise[transmon].as_dict(),
-                "detunings_rad_ns": np.asarray(self.detunings[transmon]).tolist()}
+                "detunings_rad_ns": np.asarray(self.detunings[transmon]).tolist(),
+                "code": source_digest(decoherence, model, propagate, pulses, superop)}
 
 
 def open_system(device: Device, levels: int, dt_ns: float, t_max_us: float, quadrature_tol: float,
