@@ -18,7 +18,7 @@ keys = dict(tg_ns=float(s["tg_ns"]), parameters=s["pulse_parameters"])
 vz = {**s["virtual_z"], "pulse_parameters": s["pulse_parameters"]}
 optimised = None
 if s["virtual_z"]["optima_table"]:
-    optimised = optimised_gates(pd.read_csv(snakemake.input.optima), s["bias_point"], s["tg_ns"],
+    optimised = optimised_gates(pd.read_csv(snakemake.input.optima[0]), s["bias_point"], s["tg_ns"],
                                 p.pulses["sigma_over_tg"], p.pulses["edge_offset"])
     log.info("optimised Wah-Wah pulses: %s", sorted(optimised))
 table, traces, scan, coupling = VirtualZRun(system, gates, keys, vz, s["cache_dir"]).run(optimised)
