@@ -67,6 +67,7 @@ decoherence:                    # open-system engine, Table S2 coherence, virtua
   quadrature_tol: 1.0e-4        # tolerated error of the quasi-static dephasing factor up to t_max_us
   cache_dir: results/superops/cache   # hash-keyed superoperator cache
   coherence:
+    pulse_parameters: calibrated  # Ramsey/echo pulses: A and beta calibrated (see README)
     points: 81                  # free times per experiment
     ramsey_span: 3.0            # Ramsey window / Table S2 T2Ramsey
     echo_span: 3.0              # echo window / Table S2 T2echo

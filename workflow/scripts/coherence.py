@@ -17,7 +17,7 @@ system = system_from_settings(device, p.numerics, s)
 gates = pd.read_csv(snakemake.input.gates)
 traces, results = [], []
 for k in TRANSMONS:
-    keys = dict(tg_ns=float(s["tg_ns"]), target=k, envelope="drag", parameters=s["pulse_parameters"])
+    keys = dict(tg_ns=float(s["tg_ns"]), target=k, envelope="drag", parameters=s["coherence"]["pulse_parameters"])
     half = row_superops(system, select_gate(gates, theta="pi/2", **keys), s["cache_dir"])
     full = row_superops(system, select_gate(gates, theta="pi", **keys), s["cache_dir"])
     frame, result = coherence_experiments(system, k, half, full, s["coherence"])

@@ -83,6 +83,7 @@ properties:
         additionalProperties: false
         default: {}
         properties:
+          pulse_parameters: {type: string, enum: [paper, calibrated], default: calibrated}
           points: {type: integer, minimum: 11, default: 81}
           ramsey_span: {$ref: "#/$defs/positive", default: 3.0}
           echo_span: {$ref: "#/$defs/positive", default: 3.0}
