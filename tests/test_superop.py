@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import qutip
 
-from wahwah.decoherence import Noise, collapse_operators, noise_from_table
+from wahwah.decoherence import Noise, collapse_operators
 from wahwah.device import TWO_PI
 from wahwah.model import DrivenTransmon, driven_transmon, two_transmon_operators
 from wahwah.propagate import pulse_propagator
