@@ -6,7 +6,10 @@ Per transmon (times in us in the device file, rates here in 1/ns, detunings in r
 * white (Markovian) dephasing of rate gamma_phi: collapse operator sqrt(2 gamma_phi) n,
   so rho_01 and rho_12 decay at gamma_phi and rho_02 at 4 gamma_phi (level l shifts by l);
 * the low-frequency (1/f) part: a quasi-static detuning delta_omega * n, Gaussian with
-  standard deviation sigma, averaged over Gauss-Hermite nodes (one ensemble member a node).
+  standard deviation sigma, averaged over Gauss-Hermite nodes (one ensemble member a node);
+  or, with a correlation time tau_c, a detuning that wanders: the sum of N telegraph
+  fluctuators (an Ehrenfest chain on N + 1 members, Ornstein-Uhlenbeck in the limit of
+  large N) whose members exchange weight through the jump generator ``W``.
 
 Flux noise moves f01 and, the anharmonicity being flux-independent to first order, f12
 by the same amount: level l shifts by l * delta_omega, for the white and the quasi-static
@@ -18,6 +21,7 @@ envelope exp(-t/(2 T1) - gamma_phi t - sigma^2 t^2 / 2) falls to 1/e at T2Ramsey
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from math import comb
 
 import numpy as np
 import qutip
@@ -33,12 +37,16 @@ class NoiseModelError(ValueError):
 
 @dataclass(frozen=True)
 class Noise:
-    """Noise of one transmon: T1s in ns, white dephasing gamma_phi in 1/ns, quasi-static sigma in rad/ns."""
+    """Noise of one transmon: T1s in ns, white dephasing gamma_phi in 1/ns, low-frequency sigma in rad/ns.
+
+    tau_c_ns: correlation time of the low-frequency part (None: quasi-static).
+    """
 
     T1_ns: float
     T1_21_ns: float
     gamma_phi: float
     sigma: float
+    tau_c_ns: float | None = None  # None: quasi-static
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -58,6 +66,50 @@ def noise_from_table(t: Transmon) -> Noise:
         raise NoiseModelError(f"{t.name}: T2echo = {t.T2_echo_us} us and T2Ramsey = {t.T2_ramsey_us} us "
                               f"need T2Ramsey <= T2echo <= 2 T1 = {2 * t.T1_us} us")
     return Noise(t1, NS_PER_US * t.T1_21_us, gamma, float(np.sqrt(2.0 * rest)) / t2r)
+
+
+def ou_exponents(t_ns: float, tau_c_ns: float) -> tuple[float, float]:
+    """Ramsey and echo dephasing exponents per sigma^2 of Ornstein-Uhlenbeck noise (ns^2).
+
+    chi_R = tau^2 (t/tau - 1 + e^{-t/tau}), chi_E = tau^2 (t/tau - 3 + 4 e^{-t/2tau} - e^{-t/tau}).
+    """
+    x = t_ns / tau_c_ns
+    return (tau_c_ns**2 * (x - 1 + np.exp(-x)), tau_c_ns**2 * (x - 3 + 4 * np.exp(-x / 2) - np.exp(-x)))
+
+
+def correlated_noise_from_table(t: Transmon, tau_c_us: float) -> Noise:
+    """Noise with a low-frequency part of correlation time tau_c reproducing Table S2.
+
+    Coherence exp(-t/(2 T1) - gamma_phi t - sigma^2 chi(t)) is 1/e at T2Ramsey (chi_R) and at
+    T2echo (chi_E): linear in (gamma_phi, sigma^2). Raises NoiseModelError if either is negative.
+    """
+    t1, t2r, t2e, tau = (NS_PER_US * x for x in (t.T1_us, t.T2_ramsey_us, t.T2_echo_us, tau_c_us))
+    a = np.array([[t2r, ou_exponents(t2r, tau)[0]], [t2e, ou_exponents(t2e, tau)[1]]])
+    gamma, s2 = np.linalg.solve(a, [1 - t2r / (2 * t1), 1 - t2e / (2 * t1)])
+    if gamma < 0 or s2 < 0:
+        raise NoiseModelError(f"{t.name}: no non-negative (gamma_phi, sigma) reproduce Table S2 with "
+                              f"tau_c = {tau_c_us} us (gamma_phi = {gamma:.3g}/ns, sigma^2 = {s2:.3g}); "
+                              "choose a longer correlation time")
+    return Noise(t1, NS_PER_US * t.T1_21_us, float(gamma), float(np.sqrt(s2)), tau)
+
+
+def telegraph_ensemble(sigma: float, tau_c_ns: float, states: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(detunings rad/ns, weights, jump generator W) of N = states - 1 telegraph fluctuators.
+
+    Each fluctuator is +-a, a = sigma / sqrt(N), and flips at rate 1/(2 tau_c), so the sum
+    has variance sigma^2 and correlation sigma^2 exp(-t/tau_c). Member j (j fluctuators up)
+    has detuning a (2j - N) and weight C(N, j) / 2^N; W[i, j] is the rate j -> i (columns
+    sum to 0, W @ weights = 0).
+    """
+    n = states - 1
+    j = np.arange(states)
+    a, r = sigma / np.sqrt(n), 1.0 / (2.0 * tau_c_ns)
+    weights = np.array([comb(n, int(k)) for k in j], dtype=float) / 2.0**n
+    w = np.zeros((states, states))
+    w[j[1:], j[:-1]] = (n - j[:-1]) * r  # up
+    w[j[:-1], j[1:]] = j[1:] * r  # down
+    w -= np.diag(w.sum(axis=0))
+    return a * (2 * j - n), weights, w
 
 
 def gaussian_tphi_us(t: Transmon) -> float:

@@ -7,7 +7,10 @@ transmon k as P(phi + (w_k - w_c) t0) S_k P^dagger, S_k its cached superoperator
 frame, phase 0, start 0). The two transmons share no coupling and have independent
 local noise, so each evolves on its own (factorised channel, tested against a full
 two-transmon mesolve); a quasi-static ensemble member is held fixed through a sequence
-and members are averaged with their weights at the end.
+and members are averaged with their weights at the end. With a correlation time the
+members exchange weight at the jump rates: exactly during idles (joint generator of
+members and Liouvillians), by a symmetric split (jumps for t_g/2, gate, jumps for t_g/2)
+across a pulse.
 """
 
 from __future__ import annotations
@@ -15,10 +18,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.linalg import expm
 
 from . import decoherence, model, propagate, pulses, superop
 from .cache import cached_arrays, source_digest
-from .decoherence import Noise, ensemble, noise_from_table, nodes_needed
+from .decoherence import (Noise, correlated_noise_from_table, ensemble, noise_from_table, nodes_needed,
+                          telegraph_ensemble)
 from .device import TRANSMONS, TWO_PI, Device
 from .gateset import gate_from_row
 from .model import driven_transmon
@@ -30,8 +35,10 @@ from .superop import idle_superop, open_transmon, pulse_superop, to_own_frame, v
 class OpenSystem:
     """Device, noise and numerics of an open-system run.
 
-    noise[k]: Noise of transmon k; detunings[k], weights[k]: its quasi-static ensemble
-    (rad/ns, sum of weights 1); dt_ns: Magnus step of pulse superoperators.
+    noise[k]: Noise of transmon k; detunings[k], weights[k]: its ensemble (rad/ns, sum of
+    weights 1); jumps[k]: None (quasi-static) or the jump generator between members in the
+    representation of unweighted member states, K = diag(1/w) W diag(w); dt_ns: Magnus step
+    of pulse superoperators.
     """
 
     device: Device
@@ -40,6 +47,7 @@ class OpenSystem:
     noise: dict[str, Noise]
     detunings: dict[str, np.ndarray]
     weights: dict[str, np.ndarray]
+    jumps: dict = field(default_factory=dict)
     _idle_l0: dict = field(default_factory=dict, repr=False)
 
     def offset(self, transmon: str, carrier: str) -> float:
@@ -68,6 +76,41 @@ class OpenSystem:
             return idle_superop(l0, duration_ns)
         return (v * np.exp(w * duration_ns)[:, None, :]) @ vinv
 
+    def jump(self, transmon: str, duration_ns: float) -> np.ndarray | None:
+        """exp(K t) (M, M) acting on the member axis, or None without jumps."""
+        k = self.jumps.get(transmon)
+        return None if k is None or duration_ns == 0 else expm(k * duration_ns)
+
+    def idle_apply(self, transmon: str, duration_ns: float, v: np.ndarray) -> np.ndarray:
+        """Member states (M, D^2) after an exact idle, with jumps between members if any."""
+        if self.jumps.get(transmon) is None:
+            return np.einsum("mij,mj->mi", self.idle(transmon, duration_ns), v)
+        key = ("joint", transmon)
+        if key not in self._idle_l0:
+            l0 = self.open_transmon(transmon, transmon).l0
+            m, dd = l0.shape[0], l0.shape[1]
+            gen = np.kron(self.jumps[transmon], np.eye(dd)).astype(complex)
+            for i in range(m):
+                gen[i * dd:(i + 1) * dd, i * dd:(i + 1) * dd] += l0[i]
+            w, vec_ = np.linalg.eig(gen)
+            ok = np.linalg.cond(vec_) < 1e8
+            self._idle_l0[key] = (gen, w, vec_, np.linalg.inv(vec_) if ok else None)
+        gen, w, vec_, vinv = self._idle_l0[key]
+        flat = v.reshape(-1)
+        out = expm(gen * duration_ns) @ flat if vinv is None else vec_ @ (np.exp(w * duration_ns) * (vinv @ flat))
+        return out.reshape(v.shape)
+
+    def idle_channel(self, transmon: str, duration_ns: float) -> np.ndarray:
+        """The ensemble-averaged free evolution (D^2, D^2) from a state common to all members."""
+        d2 = self.levels**2
+        m = len(self.weights[transmon])
+        cols = []
+        for j in range(d2):
+            e = np.zeros(d2, dtype=complex)
+            e[j] = 1.0
+            cols.append(self.weights[transmon] @ self.idle_apply(transmon, duration_ns, np.tile(e, (m, 1))))
+        return np.array(cols).T
+
     def inputs(self, transmon: str, carrier: str) -> dict:
         """Everything a pulse superoperator of ``transmon`` under ``carrier`` depends on."""
         op = driven_transmon(self.device, transmon, carrier, self.levels)
@@ -80,18 +123,29 @@ class OpenSystem:
 
 
 def open_system(device: Device, levels: int, dt_ns: float, t_max_us: float, quadrature_tol: float,
-                noise: dict[str, Noise] | None = None) -> OpenSystem:
+                noise: dict[str, Noise] | None = None, correlation_time_us: dict | None = None,
+                telegraph_states: int = 25) -> OpenSystem:
     """The open system of ``device`` with Table S2 noise (or ``noise``) and its ensembles.
 
-    Each transmon gets the fewest Gauss-Hermite nodes whose quasi-static dephasing factor
-    is within ``quadrature_tol`` of exp(-sigma^2 t^2 / 2) up to ``t_max_us``.
+    Quasi-static transmons (correlation time None) get the fewest Gauss-Hermite nodes whose
+    dephasing factor is within ``quadrature_tol`` of exp(-sigma^2 t^2 / 2) up to
+    ``t_max_us``; transmons with a correlation time (us) a telegraph ensemble of
+    ``telegraph_states`` members and its jump generator.
     """
-    noise = noise or {k: noise_from_table(device.transmons[k]) for k in TRANSMONS}
-    dets, weights = {}, {}
+    tau = {k: (correlation_time_us or {}).get(k) for k in TRANSMONS}
+    if noise is None:
+        noise = {k: noise_from_table(device.transmons[k]) if tau[k] is None
+                 else correlated_noise_from_table(device.transmons[k], tau[k]) for k in TRANSMONS}
+    dets, weights, jumps = {}, {}, {}
     for k in TRANSMONS:
-        nodes = nodes_needed(noise[k].sigma, 1e3 * t_max_us, quadrature_tol)
-        dets[k], weights[k] = ensemble(noise[k].sigma, nodes)
-    return OpenSystem(device, levels, dt_ns, noise, dets, weights)
+        if noise[k].tau_c_ns is None or noise[k].sigma == 0.0:
+            nodes = nodes_needed(noise[k].sigma, 1e3 * t_max_us, quadrature_tol)
+            dets[k], weights[k] = ensemble(noise[k].sigma, nodes)
+            jumps[k] = None
+        else:
+            dets[k], weights[k], w = telegraph_ensemble(noise[k].sigma, noise[k].tau_c_ns, telegraph_states)
+            jumps[k] = w * weights[k][None, :] / weights[k][:, None]
+    return OpenSystem(device, levels, dt_ns, noise, dets, weights, jumps)
 
 
 @dataclass(frozen=True)
@@ -144,7 +198,7 @@ class Register:
     def idle(self, duration_ns: float) -> "Register":
         if duration_ns > 0:
             for k in self.v:
-                self.v[k] = np.einsum("mij,mj->mi", self.system.idle(k, duration_ns), self.v[k])
+                self.v[k] = self.system.idle_apply(k, duration_ns, self.v[k])
             self.t += duration_ns
         return self
 
@@ -152,7 +206,10 @@ class Register:
         """Apply ``gate`` with drive phase ``phase_rad`` (plus its carrier's frame) starting now."""
         for k in self.v:
             angle = phase_rad + self.frame[gate.carrier] + gate.offsets[k] * self.t
-            self.v[k] = np.einsum("mij,mj->mi", with_phase(gate.superops[k], angle), self.v[k])
+            half = self.system.jump(k, gate.tg_ns / 2)
+            v = self.v[k] if half is None else half @ self.v[k]
+            v = np.einsum("mij,mj->mi", with_phase(gate.superops[k], angle), v)
+            self.v[k] = v if half is None else half @ v
         self.t += gate.tg_ns
         return self
 
@@ -175,4 +232,5 @@ def row_superops(system: OpenSystem, row, cache_dir=None) -> GateSuperops:
 def system_from_settings(device: Device, numerics: dict, settings: dict) -> OpenSystem:
     """The open system of a run: ``settings`` is the config's ``decoherence`` section."""
     return open_system(device, numerics["levels"], settings["superop_dt_ns"], settings["t_max_us"],
-                       settings["quadrature_tol"])
+                       settings["quadrature_tol"], correlation_time_us=settings["correlation_time_us"],
+                       telegraph_states=settings["telegraph_states"])

@@ -52,10 +52,9 @@ def idle_fidelities(system: OpenSystem, transmon: str, times_us: np.ndarray) -> 
     """Simulated F1, F2, F_gate of true idling and the supplement's model at each time (us)."""
     tr = system.device.transmons[transmon]
     tphi = gaussian_tphi_us(tr)
-    w = system.weights[transmon]
     rows = []
     for t in times_us:
-        channel = np.einsum("m,mij->ij", w, system.idle(transmon, 1e3 * t))
+        channel = system.idle_channel(transmon, 1e3 * t)
         f1, f2 = f1_f2(transfer_matrix(channel, system.levels))
         m1 = 0.5 * (1 + np.exp(-t / tr.T1_us))
         m2 = np.exp(-t / (2 * tr.T1_us) - (t / tphi) ** 2)

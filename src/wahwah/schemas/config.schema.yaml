@@ -78,6 +78,14 @@ properties:
       t_max_us: {$ref: "#/$defs/positive", default: 4.0}
       quadrature_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4}
       cache_dir: {type: string, default: results/superops/cache}
+      correlation_time_us:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          qa: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null}
+          qb: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null}
+      telegraph_states: {type: integer, minimum: 3, maximum: 80, default: 25}
       coherence:
         type: object
         additionalProperties: false
