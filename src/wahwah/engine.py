@@ -82,23 +82,40 @@ class OpenSystem:
         return None if k is None or duration_ns == 0 else expm(k * duration_ns)
 
     def idle_apply(self, transmon: str, duration_ns: float, v: np.ndarray) -> np.ndarray:
-        """Member states (M, D^2) after an exact idle, with jumps between members if any."""
+        """Member states (M, D^2) after an exact idle, with jumps between members if any.
+
+        With jumps the joint generator splits into sectors: the populations (relaxation,
+        the same for every member, commuting with the jumps: exp(P t) x exp(K t)) and each
+        coherence rho_ij (a rate per member: exp((diag(rates) + K) t), M x M).
+        """
         if self.jumps.get(transmon) is None:
             return np.einsum("mij,mj->mi", self.idle(transmon, duration_ns), v)
-        key = ("joint", transmon)
+        pop, coh, p_block, rates = self._sectors(transmon)
+        jumps = self.jumps[transmon]
+        out = np.empty_like(v)
+        out[:, pop] = expm(jumps * duration_ns) @ v[:, pop] @ expm(p_block * duration_ns).T
+        gens = rates.T[:, :, None] * np.eye(len(jumps))[None] + jumps[None]  # (n_coh, M, M)
+        out[:, coh] = np.einsum("cmn,nc->mc", expm(gens * duration_ns), v[:, coh])
+        return out
+
+    def _sectors(self, transmon: str):
+        """(population indices, coherence indices, population block, coherence rates (M, n_coh))."""
+        key = ("sectors", transmon)
         if key not in self._idle_l0:
             l0 = self.open_transmon(transmon, transmon).l0
-            m, dd = l0.shape[0], l0.shape[1]
-            gen = np.kron(self.jumps[transmon], np.eye(dd)).astype(complex)
-            for i in range(m):
-                gen[i * dd:(i + 1) * dd, i * dd:(i + 1) * dd] += l0[i]
-            w, vec_ = np.linalg.eig(gen)
-            ok = np.linalg.cond(vec_) < 1e8
-            self._idle_l0[key] = (gen, w, vec_, np.linalg.inv(vec_) if ok else None)
-        gen, w, vec_, vinv = self._idle_l0[key]
-        flat = v.reshape(-1)
-        out = expm(gen * duration_ns) @ flat if vinv is None else vec_ @ (np.exp(w * duration_ns) * (vinv @ flat))
-        return out.reshape(v.shape)
+            d = self.levels
+            pop = [i + d * i for i in range(d)]
+            coh = [i for i in range(d * d) if i not in pop]
+            p_block = l0[0][np.ix_(pop, pop)]
+            c_block = l0[:, coh][:, :, coh]
+            rates = np.einsum("mii->mi", c_block)
+            separable = (np.allclose(l0[:, pop][:, :, pop], p_block[None])
+                         and np.allclose(c_block, rates[:, :, None] * np.eye(len(coh))[None])
+                         and np.allclose(l0[:, pop][:, :, coh], 0) and np.allclose(l0[:, coh][:, :, pop], 0))
+            if not separable:
+                raise NotImplementedError("jumps need a Liouvillian without population-coherence coupling")
+            self._idle_l0[key] = (pop, coh, p_block, rates)
+        return self._idle_l0[key]
 
     def idle_channel(self, transmon: str, duration_ns: float) -> np.ndarray:
         """The ensemble-averaged free evolution (D^2, D^2) from a state common to all members."""
