@@ -66,7 +66,7 @@ decoherence:                    # open-system engine, Table S2 coherence, virtua
   t_max_us: 4.0                 # longest sequence: sets the quasi-static quadrature nodes
   quadrature_tol: 1.0e-4        # tolerated error of the quasi-static dephasing factor up to t_max_us
   cache_dir: results/superops/cache   # hash-keyed superoperator cache
-  correlation_time_us: {qa: null, qb: null}   # low-frequency noise: null = quasi-static, or tau_c (us)
+  correlation_time_us: {qa: null, qb: 1.0}    # low-frequency noise: null = quasi-static, or tau_c (us)
   telegraph_states: 25          # members of the telegraph ensemble when a correlation time is set
   coherence:
     pulse_parameters: calibrated  # Ramsey/echo pulses: A and beta calibrated (see README)

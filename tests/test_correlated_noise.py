@@ -61,3 +61,11 @@ def test_correlated_model_reproduces_table_s2_and_dephases_less_per_short_step(d
         return 1 - (f1 + f2 + 1) / 3
 
     assert step_error(corr) < 0.6 * step_error(system)
+
+
+def test_correlated_idling_is_close_to_the_supplement_model(corr):
+    from wahwah.idling import idle_fidelities
+
+    frame = idle_fidelities(corr, "qb", np.linspace(0, 4, 21))
+    f2 = frame[frame.quantity == "F2"]
+    assert np.abs(f2.simulated - f2.model).max() < 0.04  # no white part: nearly the supplement's Gaussian
