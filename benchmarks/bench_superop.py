@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 
 from wahwah.device import load_device
-from wahwah.engine import gate_superops, open_system
+from wahwah.engine import Register, gate_superops, system_from_settings
+from wahwah.runconfig import validate_run_config
 from wahwah.gates import calibrate
 from wahwah.model import driven_transmon
 from wahwah.pulses import Shape
@@ -39,8 +40,15 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--dt-ns", type=float, default=0.2)
     args = parser.parse_args()
-    device = load_device(ROOT / "config/devices/vesterinen2014.yaml", 1)
-    system = open_system(device, 3, args.dt_ns, 4.0, 1e-4)
+    import os
+
+    import yaml
+
+    os.chdir(ROOT)
+    cfg, _ = validate_run_config(yaml.safe_load((ROOT / "config/config.yaml").read_text()), ["config/config.yaml"])
+    settings = {**cfg["decoherence"], "superop_dt_ns": args.dt_ns}
+    device = load_device(ROOT / cfg["device"], settings["bias_point"])
+    system = system_from_settings(device, cfg["numerics"], settings)
     op = driven_transmon(device, "qa", "qa", 3)
     gate = calibrate(op, Shape(16.0, 0.9, 12.5, 0.9), np.pi, 1.0, args.dt_ns, fix_beta=True)
     shape, amp = gate.shape, gate.amplitude
@@ -60,9 +68,15 @@ def main() -> None:
     stack, rhos = g.superops["qb"], np.broadcast_to(rho, (len(g.superops["qb"]), 9)).copy()
     rows.append((f"apply with conjugation to all {len(stack)} Q_b members", "us",
                  1e6 * median_time(lambda: np.einsum("mij,mj->mi", with_phase(stack, 1.234), rhos), args.repeats, 2000)))
-    rows.append(("exact idle superoperator, all Q_b members", "us",
-                 1e6 * median_time(lambda: system.idle("qb", 123.0), args.repeats, 200)))
-    print(f"medians of {args.repeats} repeats, dt = {args.dt_ns} ns, OMP_NUM_THREADS as set")
+    rows.append(("exact idle superoperator, all Q_a members (quasi-static)", "us",
+                 1e6 * median_time(lambda: system.idle("qa", 123.0), args.repeats, 200)))
+    rows.append(("exact idle of all Q_b member states (with jumps if correlated)", "us",
+                 1e6 * median_time(lambda: system.idle_apply("qb", 123.0, rhos), args.repeats, 200)))
+    reg = Register(system, {"qa": np.array([1, 0, 0]), "qb": np.array([1, 0, 0])})
+    rows.append(("Register: one pulse on both transmons (all members, conjugation, jumps)", "us",
+                 1e6 * median_time(lambda: reg.pulse(g, 0.3), args.repeats, 200)))
+    print(f"medians of {args.repeats} repeats, dt = {args.dt_ns} ns, members {members}, "
+          f"correlation times {settings['correlation_time_us']} us")
     for name, unit, value in rows:
         print(f"{value:10.3f} {unit:3s} {name}")
 

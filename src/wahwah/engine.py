@@ -48,7 +48,7 @@ class OpenSystem:
     detunings: dict[str, np.ndarray]
     weights: dict[str, np.ndarray]
     jumps: dict = field(default_factory=dict)
-    _idle_l0: dict = field(default_factory=dict, repr=False)
+    _idle_l0: dict = field(default_factory=dict, repr=False)  # derived generators and propagators
 
     def offset(self, transmon: str, carrier: str) -> float:
         """w_01 of ``transmon`` minus the carrier of ``carrier`` (rad/ns)."""
@@ -79,7 +79,12 @@ class OpenSystem:
     def jump(self, transmon: str, duration_ns: float) -> np.ndarray | None:
         """exp(K t) (M, M) acting on the member axis, or None without jumps."""
         k = self.jumps.get(transmon)
-        return None if k is None or duration_ns == 0 else expm(k * duration_ns)
+        if k is None or duration_ns == 0:
+            return None
+        key = ("jump", transmon, duration_ns)
+        if key not in self._idle_l0:
+            self._idle_l0[key] = expm(k * duration_ns)
+        return self._idle_l0[key]
 
     def idle_apply(self, transmon: str, duration_ns: float, v: np.ndarray) -> np.ndarray:
         """Member states (M, D^2) after an exact idle, with jumps between members if any.
@@ -91,11 +96,16 @@ class OpenSystem:
         if self.jumps.get(transmon) is None:
             return np.einsum("mij,mj->mi", self.idle(transmon, duration_ns), v)
         pop, coh, p_block, rates = self._sectors(transmon)
-        jumps = self.jumps[transmon]
+        key = ("idle", transmon, duration_ns)
+        if key not in self._idle_l0:  # propagators per length (sequences reuse a few)
+            jumps = self.jumps[transmon]
+            gens = rates.T[:, :, None] * np.eye(len(jumps))[None] + jumps[None]  # (n_coh, M, M)
+            self._idle_l0[key] = (expm(jumps * duration_ns), expm(p_block * duration_ns).T,
+                                  expm(gens * duration_ns))
+        left, right, coh_prop = self._idle_l0[key]
         out = np.empty_like(v)
-        out[:, pop] = expm(jumps * duration_ns) @ v[:, pop] @ expm(p_block * duration_ns).T
-        gens = rates.T[:, :, None] * np.eye(len(jumps))[None] + jumps[None]  # (n_coh, M, M)
-        out[:, coh] = np.einsum("cmn,nc->mc", expm(gens * duration_ns), v[:, coh])
+        out[:, pop] = left @ v[:, pop] @ right
+        out[:, coh] = np.einsum("cmn,nc->mc", coh_prop, v[:, coh])
         return out
 
     def _sectors(self, transmon: str):
