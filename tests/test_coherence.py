@@ -5,7 +5,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from wahwah.coherence import coherence_experiments, echo, fit_ramsey, one_over_e_time, ramsey, ramsey_model
+from wahwah.coherence import (coherence_experiments, echo, echo_model, fit_echo, fit_ramsey, one_over_e_time, ramsey,
+                              ramsey_model)
 from wahwah.decoherence import (Noise, NoiseModelError, ensemble, gaussian_tphi_us, nodes_needed, noise_from_table,
                                 quadrature_error)
 from wahwah.engine import gate_superops, open_system
@@ -78,6 +79,12 @@ def test_fit_recovers_known_envelope():
     s = ramsey_model(t, 0.98, 1 / 1400, 1 / 870**2, 3e-3, 0.1, 0.0)
     fit = fit_ramsey(t, s, 3e-3, 640)
     assert fit["T2_ns"] == pytest.approx(one_over_e_time(1 / 1400, 1 / 870**2), rel=1e-6)
+
+
+def test_echo_fit_recovers_a_compressed_exponential():
+    t = np.linspace(0, 4200, 81)
+    fit = fit_echo(t, echo_model(t, -0.99, 1400.0, 1.8), 1400.0)
+    assert fit["T2_ns"] == pytest.approx(1400.0, rel=1e-6) and fit["n"] == pytest.approx(1.8, rel=1e-6)
 
 
 def test_gaussian_tphi_of_supplement(device):

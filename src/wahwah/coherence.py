@@ -6,9 +6,11 @@ pulses are the transmon's own calibrated DRAG pulses. The signal is the differen
 P1 for final phases phi and phi + pi (a population offset from T1 drops out), tau the
 total free time in ns.
 
-Fits (``RAMSEY_MODEL``, ``ECHO_MODEL``): the Ramsey fringe envelope
+Fits (``ramsey_model``, ``echo_model``): the Ramsey fringe envelope
 exp(-tau/T_e - tau^2/T_g^2), the form of the supplement's F2 with a free exponential part, and
-T2^Ramsey its 1/e time; the echo a single exponential, T2^echo its time constant.
+T2^Ramsey its 1/e time; the echo A exp(-(tau/T2)^n) (n = 1 for white noise, n > 1 where
+correlated noise is partly refocused; the signal has no offset by construction), T2^echo
+its 1/e time T2.
 """
 
 from __future__ import annotations
@@ -54,8 +56,9 @@ def ramsey_model(t, amp, rate_e, rate_g, f, phi, c):
     return amp * np.exp(-rate_e * t - rate_g * t**2) * np.cos(2 * np.pi * f * t + phi) + c
 
 
-def echo_model(t, amp, rate, c):
-    return amp * np.exp(-rate * t) + c
+def echo_model(t, amp, t2, n):
+    """A exp(-(t/T2)^n) (t, T2 in ns)."""
+    return amp * np.exp(-((t / t2) ** n))
 
 
 def one_over_e_time(rate_e: float, rate_g: float) -> float:
@@ -78,9 +81,11 @@ def fit_ramsey(t: np.ndarray, s: np.ndarray, f_guess_GHz: float, t2_guess_ns: fl
 
 
 def fit_echo(t: np.ndarray, s: np.ndarray, t2_guess_ns: float) -> dict:
-    p, _ = curve_fit(echo_model, t, s, p0=[s[0], 1 / t2_guess_ns, 0.0], maxfev=20000)
-    amp, rate, c = p
-    return {"amp": amp, "rate": rate, "c": c, "T2_ns": 1 / rate}
+    """Fit the echo decay; T2 (ns) is its 1/e time, n its exponent."""
+    p, _ = curve_fit(echo_model, t, s, p0=[s[0], t2_guess_ns, 1.0],
+                     bounds=([-2, 1e-3 * t2_guess_ns, 0.5], [2, 1e3 * t2_guess_ns, 4.0]), maxfev=20000)
+    amp, t2, n = p
+    return {"amp": amp, "T2_ns": t2, "n": n}
 
 
 def coherence_experiments(system: OpenSystem, transmon: str, half: GateSuperops, full: GateSuperops,
@@ -103,9 +108,9 @@ def coherence_experiments(system: OpenSystem, transmon: str, half: GateSuperops,
                             "fit": ramsey_model(t_r, *[fr[k] for k in ("amp", "rate_e", "rate_g", "f_GHz", "phi", "c")]),
                             "envelope": fr["amp"] * np.exp(-fr["rate_e"] * t_r - fr["rate_g"] * t_r**2)}),
               pd.DataFrame({"transmon": transmon, "experiment": "echo", "tau_us": t_e * 1e-3, "signal": s_e,
-                            "fit": echo_model(t_e, fe["amp"], fe["rate"], fe["c"]),
-                            "envelope": fe["amp"] * np.exp(-fe["rate"] * t_e)})]
+                            "fit": echo_model(t_e, fe["amp"], fe["T2_ns"], fe["n"]),
+                            "envelope": echo_model(t_e, fe["amp"], fe["T2_ns"], fe["n"])})]
     result = {"transmon": transmon, "T2_ramsey_us": fr["T2_ns"] * 1e-3, "T2_echo_us": fe["T2_ns"] * 1e-3,
-              "ramsey_Te_us": fr["Te_ns"] * 1e-3, "ramsey_Tg_us": fr["Tg_ns"] * 1e-3,
+              "ramsey_Te_us": fr["Te_ns"] * 1e-3, "ramsey_Tg_us": fr["Tg_ns"] * 1e-3, "echo_exponent": fe["n"],
               "f_art_MHz": f_art, "T2_ramsey_table_us": tr.T2_ramsey_us, "T2_echo_table_us": tr.T2_echo_us}
     return pd.concat(frames, ignore_index=True), result
