@@ -1,4 +1,4 @@
-"""Shared fixtures: the paper's device and its calibrated Table S3 pulses."""
+"""Shared fixtures: the paper's device at bias point 1, its calibrated Table S3 pulses and open system."""
 
 from pathlib import Path
 
@@ -6,14 +6,16 @@ import numpy as np
 import pytest
 
 from wahwah.device import load_device
+from wahwah.engine import open_system
 from wahwah.gates import calibrate
-from wahwah.model import driven_pair
-from wahwah.pulses import Shape
+from wahwah.model import driven_pair, driven_transmon
+from wahwah.pulses import THETAS, Shape
 
 ROOT = Path(__file__).resolve().parents[1]
 DEVICE_FILE = ROOT / "config" / "devices" / "vesterinen2014.yaml"
 DT_NS = 0.2
 LEVELS = 4  # the default truncation (config/config.yaml)
+OPEN_LEVELS = 3  # the open-system tests run on three levels (the engine is general in d)
 
 
 @pytest.fixture(scope="session")
@@ -37,6 +39,42 @@ TABLE_S3_BIAS1_TG16 = {
 @pytest.fixture(scope="session")
 def paper_gates(pair):
     """Table S3 pulses at bias point 1, tg = 16 ns, A_theta calibrated at fixed beta."""
-    thetas = {"pi": np.pi, "pi/2": np.pi / 2}
-    return {key: calibrate(pair["qa"], shape, thetas[key[1]], 1.0, DT_NS, fix_beta=True)
+    return {key: calibrate(pair["qa"], shape, THETAS[key[1]], 1.0, DT_NS, fix_beta=True)
             for key, shape in TABLE_S3_BIAS1_TG16.items()}
+
+
+@pytest.fixture(scope="session")
+def system(device):
+    return open_system(device, OPEN_LEVELS, DT_NS, 4.0, 1e-4)
+
+
+@pytest.fixture(scope="session")
+def pulses(device):
+    """Calibrated 16 ns pulses of Table S3 (beta fixed, A calibrated): name -> (shape, amplitude, carrier)."""
+    table = {("qa", "wahwah", "pi"): (0.9, 12.5, 0.9), ("qa", "wahwah", "pi/2"): (0.9, 25.0, 1.85),
+             ("qa", "drag", "pi"): (0.0, 0.0, 0.6), ("qa", "drag", "pi/2"): (0.0, 0.0, 0.6),
+             ("qb", "drag", "pi"): (0.0, 0.0, 0.7), ("qb", "drag", "pi/2"): (0.0, 0.0, 0.7)}
+    out = {}
+    for (target, env, theta), (am, fm, beta) in table.items():
+        op = driven_transmon(device, target, target, OPEN_LEVELS)
+        gate = calibrate(op, Shape(16.0, am, fm, beta), THETAS[theta], device.lambdas(target, target, OPEN_LEVELS)[0],
+                         DT_NS, fix_beta=True)
+        out[(target, env, theta)] = (gate.shape, gate.amplitude, target)
+    return out
+
+
+@pytest.fixture(scope="session")
+def qb_calibrated(device):
+    """Q_b DRAG pi and pi/2 with A and beta calibrated: theta -> (shape, amplitude, carrier)."""
+    op = driven_transmon(device, "qb", "qb", OPEN_LEVELS)
+    out = {}
+    for theta in ("pi", "pi/2"):
+        gate = calibrate(op, Shape(16.0, 0.0, 0.0, 0.3), THETAS[theta],
+                         device.lambdas("qb", "qb", OPEN_LEVELS)[0], DT_NS)
+        out[theta] = (gate.shape, gate.amplitude, "qb")
+    return out
+
+
+@pytest.fixture(scope="session")
+def rng():
+    return np.random.default_rng(20140601)
