@@ -47,25 +47,22 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
     for i, row in enumerate(cfg["pulses"]["table"]):
         if counts[table_key(row)] > 1:
             fail(["pulses", "table", i], f"duplicate row for {table_key(row)}; allowed: one row per gate")
-    strobe = cfg["stroboscopic"]
-    if strobe["bias_point"] not in cfg["bias_points"]:
-        fail(["stroboscopic", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
-    if float(strobe["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
-        fail(["stroboscopic", "tg_ns"], f"must be one of gate_times_ns {cfg['gate_times_ns']}")
-    for env in ("drag", "wahwah"):
-        for theta in ("pi", "pi/2"):
-            if (strobe["bias_point"], float(strobe["tg_ns"]), "qa", env, theta) not in counts:
-                fail(["pulses", "table"], f"needs a row for the {env} {theta} Q_a pulse at bias point "
-                     f"{strobe['bias_point']}, tg_ns {strobe['tg_ns']} (used by Figs. 2 and S2)")
+    def check_stage(section: str, envelopes: tuple, purpose: str) -> None:
+        """A stage's bias point and gate time are simulated and Table S3 has its Q_a pulses."""
+        stage = cfg[section]
+        if stage["bias_point"] not in cfg["bias_points"]:
+            fail([section, "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
+        if float(stage["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
+            fail([section, "tg_ns"], f"must be one of gate_times_ns {cfg['gate_times_ns']}")
+        for env in envelopes:
+            for theta in ("pi", "pi/2"):
+                if (stage["bias_point"], float(stage["tg_ns"]), "qa", env, theta) not in counts:
+                    fail(["pulses", "table"], f"needs a row for the {env} {theta} Q_a pulse at bias point "
+                         f"{stage['bias_point']}, tg_ns {stage['tg_ns']} (used by {purpose})")
+
+    check_stage("stroboscopic", ("drag", "wahwah"), "Figs. 2 and S2")
+    check_stage("decoherence", ("wahwah",), "the virtual-Z calibration")
     dec = cfg["decoherence"]
-    if dec["bias_point"] not in cfg["bias_points"]:
-        fail(["decoherence", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
-    if float(dec["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
-        fail(["decoherence", "tg_ns"], f"must be one of gate_times_ns {cfg['gate_times_ns']}")
-    for theta in ("pi", "pi/2"):
-        if (dec["bias_point"], float(dec["tg_ns"]), "qa", "wahwah", theta) not in counts:
-            fail(["pulses", "table"], f"needs a row for the wahwah {theta} Q_a pulse at bias point "
-                 f"{dec['bias_point']}, tg_ns {dec['tg_ns']} (used by the virtual-Z calibration)")
     scan = dec["virtual_z"]["coupling_scan"]
     if scan["min"] >= scan["max"]:
         fail(["decoherence", "virtual_z", "coupling_scan", "max"], "must exceed coupling_scan.min")
