@@ -11,6 +11,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/gates.smk"
 include: "workflow/rules/strobe.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/leakage.smk"
 include: "workflow/rules/scorecard.smk"
 
 

@@ -57,3 +57,20 @@ stroboscopic:                   # Figs 2 and S2
   n_pulses: 4
   phase_step_deg: {pi: 237.0, pi/2: 319.0}
   pulse_parameters: paper       # paper: Table S3 beta, A calibrated; calibrated: (A, beta) calibrated
+
+landscape:                      # Fig. S3 leakage landscapes and the Wah-Wah optimiser
+  Am_min: -1.0                  # A_m grid (must contain A_m = 0, the DRAG column)
+  Am_max: 1.0
+  n_Am: 41
+  fm_min_MHz: 0.0               # omega_m / 2pi grid
+  fm_max_MHz: 100.0
+  n_fm: 41
+  n_phases: 200                 # phase steps phi in [0, 2pi); the map is the max over them
+  n_pulses: 4                   # back-to-back Q_a pulses, phases phi, 2phi, ...
+  buffer_ns: 2.0                # t_b after each pulse
+  beta_start_ns: 0.5            # start of the DRAG calibration that seeds every row
+  max_gate_error: 1.0e-2        # calibrated points with a larger gate error are invalid
+  calibration_tol: 1.0e-7       # Newton step (A / A_est and beta / ns) at convergence
+  max_iterations: 40            # Newton iterations per point
+  optimiser_starts: 3           # deepest grid valleys refined by Nelder-Mead
+  optimiser_max_evals: 200      # objective evaluations per start

@@ -22,16 +22,26 @@ class CalibrationError(RuntimeError):
     """No pulse of the given shape realises the requested rotation."""
 
 
+def internal_leakages(u: np.ndarray) -> np.ndarray:
+    """Average population leaving the qubit subspace, 1 - ||U_q||_F^2 / 2, of a stack (..., d, d)."""
+    return 1.0 - np.sum(np.abs(u[..., :2, :2]) ** 2, axis=(-2, -1)) / 2.0
+
+
 def internal_leakage(u: np.ndarray) -> float:
     """Average population leaving the qubit subspace, 1 - ||U_q||_F^2 / 2."""
-    return float(1.0 - np.sum(np.abs(u[:2, :2]) ** 2) / 2.0)
+    return float(internal_leakages(u))
+
+
+def rotation_angles(u: np.ndarray) -> np.ndarray:
+    """Rotation angle of the qubit block, 2 atan2(|U01|+|U10|, |U00|+|U11|), of a stack (..., d, d)."""
+    off = np.abs(u[..., 0, 1]) + np.abs(u[..., 1, 0])
+    diag = np.abs(u[..., 0, 0]) + np.abs(u[..., 1, 1])
+    return 2.0 * np.arctan2(off, diag)
 
 
 def rotation_angle(u: np.ndarray) -> float:
     """Rotation angle of the qubit block, 2 atan2(|U01|+|U10|, |U00|+|U11|), in [0, pi]."""
-    off = abs(u[0, 1]) + abs(u[1, 0])
-    diag = abs(u[0, 0]) + abs(u[1, 1])
-    return float(2.0 * np.arctan2(off, diag))
+    return float(rotation_angles(u))
 
 
 def rx(theta: float) -> np.ndarray:
@@ -43,7 +53,14 @@ def rx(theta: float) -> np.ndarray:
 def _frame_terms(u: np.ndarray, theta: float) -> tuple[complex, complex]:
     """X, Y with Tr(Rx(theta)^dag Rz(-a) U_q) = X exp(ia/2) + Y exp(-ia/2)."""
     c, s = np.cos(theta / 2), np.sin(theta / 2)
-    return c * u[0, 0] + 1j * s * u[0, 1], c * u[1, 1] + 1j * s * u[1, 0]
+    return c * u[..., 0, 0] + 1j * s * u[..., 0, 1], c * u[..., 1, 1] + 1j * s * u[..., 1, 0]
+
+
+def gate_errors(u: np.ndarray, theta: float) -> np.ndarray:
+    """:func:`gate_error` of a stack of propagators (..., d, d)."""
+    x, y = _frame_terms(u, theta)
+    norm = np.sum(np.abs(u[..., :2, :2]) ** 2, axis=(-2, -1))
+    return 1.0 - ((np.abs(x) + np.abs(y)) ** 2 + norm) / 6.0
 
 
 def gate_error(u: np.ndarray, theta: float) -> float:
@@ -53,9 +70,7 @@ def gate_error(u: np.ndarray, theta: float) -> float:
     sequence); its best angle gives |Tr| = |X| + |Y| exactly. Leakage counts as error:
     F = (|Tr(V^dag U_q)|^2 + Tr(U_q^dag U_q)) / 6.
     """
-    x, y = _frame_terms(u, theta)
-    u_q = u[:2, :2]
-    return float(1.0 - ((abs(x) + abs(y)) ** 2 + np.sum(np.abs(u_q) ** 2)) / 6.0)
+    return float(gate_errors(u, theta))
 
 
 def virtual_z(u: np.ndarray, theta: float) -> float:
@@ -114,3 +129,74 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
         raise CalibrationError(f"best pulse rotates by {angle:.4g} rad, not {theta:.4g}")
     return CalibratedGate(shape, a, first, internal_leakage(u), gate_error(u, theta), angle,
                           virtual_z(u, theta))
+
+
+@dataclass(frozen=True)
+class BatchCalibration:
+    """Result of :func:`calibrate_batch` for B pulses (arrays of length B; u is (B, d, d))."""
+
+    x: np.ndarray
+    beta_ns: np.ndarray
+    u: np.ndarray
+    gate_error: np.ndarray
+    converged: np.ndarray
+    iterations: np.ndarray
+
+
+_STENCIL = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0], [1.0, 1.0]])
+_TRIALS = np.array([1.0, 0.25])
+
+
+def calibrate_batch(propagate, theta: float, x0, beta0, tol: float = 1e-7, max_iter: int = 40,
+                    step: float = 1e-4, radius=(0.05, 0.3)) -> BatchCalibration:
+    """Minimise the gate error of B pulses at once over (x = A / A_est, beta): the criterion of :func:`calibrate`.
+
+    ``propagate(index, x, beta)`` returns the propagators (len(index), d, d) of pulses
+    ``index`` (ints into the batch) with amplitude factor x and DRAG beta (ns). Damped
+    Newton iterations on a finite-difference gradient and Hessian (spacing ``step``),
+    steps kept in a box ``radius`` (shrunk on rejection), batched over all unconverged
+    pulses; a pulse has converged when its Newton step is below ``tol`` in x and in beta.
+    """
+    p = np.column_stack([np.asarray(x0, float), np.asarray(beta0, float)])
+    n = len(p)
+    u = propagate(np.arange(n), p[:, 0], p[:, 1])
+    f = gate_errors(u, theta)
+    box = np.tile(np.asarray(radius, float), (n, 1))
+    converged = np.zeros(n, dtype=bool)
+    iterations = np.zeros(n, dtype=int)
+    for _ in range(max_iter):
+        a = np.flatnonzero(~converged & np.isfinite(f))
+        if not len(a):
+            break
+        iterations[a] += 1
+        m, f0 = len(a), f[a]
+        pts = p[a, None, :] + step * _STENCIL[None]
+        fs = gate_errors(propagate(np.repeat(a, 5), pts[..., 0].ravel(), pts[..., 1].ravel()), theta).reshape(m, 5)
+        g = np.column_stack([fs[:, 0] - fs[:, 1], fs[:, 2] - fs[:, 3]]) / (2 * step)
+        hxx, hbb = (fs[:, 0] - 2 * f0 + fs[:, 1]) / step**2, (fs[:, 2] - 2 * f0 + fs[:, 3]) / step**2
+        hxb = (fs[:, 4] - fs[:, 0] - fs[:, 2] + f0) / step**2
+        det = hxx * hbb - hxb**2
+        positive = (hxx > 0) & (det > 0)
+        newton = -np.column_stack([hbb * g[:, 0] - hxb * g[:, 1], hxx * g[:, 1] - hxb * g[:, 0]])
+        newton /= np.where(positive, det, 1.0)[:, None]
+        descent = -g / np.maximum(np.abs(np.column_stack([hxx, hbb])), 1e-12)
+        s = np.where(positive[:, None], newton, descent)
+        s *= np.minimum(1.0, np.min(box[a] / np.maximum(np.abs(s), 1e-300), axis=1))[:, None]
+        trials = p[a, None, :] + _TRIALS[None, :, None] * s[:, None, :]
+        ut = propagate(np.repeat(a, 2), trials[..., 0].ravel(), trials[..., 1].ravel())
+        ut = ut.reshape((m, 2) + ut.shape[1:])
+        ft = gate_errors(ut, theta)
+        best = np.argmin(np.where(np.isfinite(ft), ft, np.inf), axis=1)
+        rows = np.arange(m)
+        better = ft[rows, best] < f0
+        done = positive & (np.max(np.abs(s), axis=1) < tol)
+        acc = a[better]
+        p[acc] = trials[better, best[better]]
+        f[acc] = ft[better, best[better]]
+        u[acc] = ut[better, best[better]]
+        box[acc] = radius
+        rejected = ~better & ~done
+        box[a[rejected]] = np.maximum(0.25 * np.abs(s[rejected]), 1e-3 * tol)
+        converged[a[done]] = True
+        converged[a[rejected & (np.max(box[a], axis=1) < tol)]] = True
+    return BatchCalibration(p[:, 0], p[:, 1], u, f, converged, iterations)

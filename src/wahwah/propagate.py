@@ -30,15 +30,20 @@ def n_steps(tg_ns: float, dt_ns: float) -> int:
     return max(1, int(np.ceil(tg_ns / dt_ns - 1e-9)))
 
 
+def node_times(tg_ns: float, dt_ns: float) -> tuple[np.ndarray, float]:
+    """Times (2, n) of the two Gauss-Legendre nodes of each Magnus step, and the step h (ns)."""
+    n = n_steps(tg_ns, dt_ns)
+    h = tg_ns / n
+    return np.arange(n)[None, :] * h + np.array(_NODES)[:, None] * h, h
+
+
 def step_propagators(op: DrivenTransmon, shape: Shape, amplitude: float, dt_ns: float,
                      phase_rad: float = 0.0) -> np.ndarray:
     """Propagator of each Magnus step of a pulse (n, d, d), in the carrier frame."""
-    n = n_steps(shape.tg_ns, dt_ns)
-    h = shape.tg_ns / n
-    starts = np.arange(n) * h
+    times, h = node_times(shape.tg_ns, dt_ns)
     hams = []
-    for node in _NODES:
-        omega_i, omega_q = shape.unit_envelopes(starts + node * h)
+    for t in times:
+        omega_i, omega_q = shape.unit_envelopes(t)
         omega_i, omega_q = rotate(amplitude * omega_i, amplitude * omega_q, phase_rad)
         hams.append(op.h0 + omega_i[:, None, None] * op.hx + omega_q[:, None, None] * op.hy)
     first = expm_hermitian(_A2 * hams[0] + _A1 * hams[1], h)
@@ -47,11 +52,12 @@ def step_propagators(op: DrivenTransmon, shape: Shape, amplitude: float, dt_ns: 
 
 
 def chain(steps: np.ndarray) -> np.ndarray:
-    """Ordered product steps[-1] @ ... @ steps[0] by pairwise reduction."""
+    """Ordered product steps[-1] @ ... @ steps[0] by pairwise reduction (steps: (n, ..., d, d))."""
     steps = np.asarray(steps)
     while steps.shape[0] > 1:
         if steps.shape[0] % 2:
-            steps = np.concatenate([steps, np.eye(steps.shape[-1])[None]], axis=0)
+            eye = np.broadcast_to(np.eye(steps.shape[-1]), (1,) + steps.shape[1:])
+            steps = np.concatenate([steps, eye], axis=0)
         steps = steps[1::2] @ steps[0::2]
     return steps[0]
 
@@ -108,3 +114,51 @@ def reference_propagator(h0: qutip.Qobj, hx: qutip.Qobj, hy: qutip.Qobj, shape: 
     opts = {"atol": atol, "rtol": rtol, "max_step": shape.tg_ns / 200, "nsteps": 10**6}
     u = qutip.propagator(ham, shape.tg_ns, options=opts)
     return u.full()
+
+
+# Batched pulses: matrices stored "structure of arrays", (d, d, ...), so that products of
+# many small matrices are d^3 vectorised multiplications instead of one BLAS call each.
+
+def _mm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Matrix product of stacks in (d, d, ...) layout."""
+    return np.einsum("ij...,jk...->ik...", a, b)
+
+
+_TAYLOR = 1.0 / np.cumprod(np.r_[1.0, np.arange(1.0, 13.0)])  # 1/k!, k = 0..12
+
+
+def expm_soa(x: np.ndarray, radius: float = 0.5) -> np.ndarray:
+    """exp(x) of a stack (d, d, ...) by scaling and squaring a degree-12 Taylor series.
+
+    Every matrix is scaled by the same 2^-s so that its 1-norm is at most ``radius``;
+    the truncation error is then below 1e-13 (x = -i h H with H Hermitian here).
+    """
+    norm = float(np.max(np.sum(np.abs(x), axis=0))) if x.size else 0.0
+    s = max(0, int(np.ceil(np.log2(max(norm, 1e-300) / radius))))
+    x = x / 2.0**s
+    d = x.shape[0]
+    eye = np.eye(d).reshape((d, d) + (1,) * (x.ndim - 2))
+    x2 = _mm(x, x)
+    x3 = _mm(x2, x)
+    x4 = _mm(x2, x2)
+    blocks = [c[0] * eye + c[1] * x + c[2] * x2 + c[3] * x3 for c in _TAYLOR[:12].reshape(3, 4)]
+    out = blocks[2] + _TAYLOR[12] * x4  # Paterson-Stockmeyer: B0 + x4 (B1 + x4 (B2 + c12 x4))
+    out = blocks[1] + _mm(x4, out)
+    out = blocks[0] + _mm(x4, out)
+    for _ in range(s):
+        out = _mm(out, out)
+    return out
+
+
+def pulse_propagators(op: DrivenTransmon, omega_i: np.ndarray, omega_q: np.ndarray, h: float) -> np.ndarray:
+    """Propagators (B, d, d) of B pulses given their quadratures at the Magnus nodes.
+
+    ``omega_i``, ``omega_q``: (B, 2, n) in rad/ns at :func:`node_times`; the same fourth-
+    order commutator-free Magnus scheme as :func:`step_propagators`, batched over pulses.
+    """
+    h0, hx, hy = (m[:, :, None, None] for m in (op.h0, op.hx, op.hy))
+    hams = [h0 + omega_i[None, None, :, k] * hx + omega_q[None, None, :, k] * hy for k in range(2)]
+    first = expm_soa(-1j * h * (_A2 * hams[0] + _A1 * hams[1]))
+    second = expm_soa(-1j * h * (_A1 * hams[0] + _A2 * hams[1]))
+    steps = np.moveaxis(_mm(second, first), (0, 1), (-2, -1))  # (B, n, d, d)
+    return chain(np.moveaxis(steps, 1, 0))

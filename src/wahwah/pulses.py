@@ -69,9 +69,14 @@ def area_amplitude(shape: Shape, theta: float, lambda1: float) -> float:
     I_DRAG / (I_DRAG - Am I_WW). Raises ValueError when the area is not positive.
     """
     area = shape.area()
-    if area <= 1e-9 * shape.tg_ns:
+    if not has_area(area, shape.tg_ns):
         raise ValueError(f"in-phase envelope has no positive area (Am={shape.Am}, fm={shape.fm_MHz} MHz)")
     return theta / (lambda1 * area)
+
+
+def has_area(area, tg_ns: float):
+    """Whether an in-phase area (ns) is positive enough to give a finite A_theta."""
+    return np.asarray(area) > 1e-9 * tg_ns
 
 
 def rotate(omega_i: np.ndarray, omega_q: np.ndarray, phase_rad: float):

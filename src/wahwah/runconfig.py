@@ -57,4 +57,12 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
             if (strobe["bias_point"], float(strobe["tg_ns"]), "qa", env, theta) not in counts:
                 fail(["pulses", "table"], f"needs a row for the {env} {theta} Q_a pulse at bias point "
                      f"{strobe['bias_point']}, tg_ns {strobe['tg_ns']} (used by Figs. 2 and S2)")
+    land = cfg["landscape"]
+    if land["n_Am"] > 1:
+        k = -land["Am_min"] * (land["n_Am"] - 1) / (land["Am_max"] - land["Am_min"])
+        if abs(k - round(k)) > 1e-9:
+            fail(["landscape", "n_Am"], f"the A_m grid from {land['Am_min']} to {land['Am_max']} with "
+                 f"{land['n_Am']} points misses A_m = 0 (the DRAG column); allowed: e.g. an odd n_Am on [-1, 1]")
+    if land["fm_max_MHz"] <= land["fm_min_MHz"]:
+        fail(["landscape", "fm_max_MHz"], f"must exceed fm_min_MHz = {land['fm_min_MHz']}")
     return cfg, device

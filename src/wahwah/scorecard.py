@@ -91,3 +91,26 @@ def foundation_scorecard(summaries: list[dict], gates: pd.DataFrame, strobes: di
     for theta, frame in strobes.items():
         rows += strobe_rows(frame, figures[theta], theta)
     return scorecard_rows(rows)
+
+
+def landscape_rows(optima: pd.DataFrame) -> pd.DataFrame:
+    """Table S3's Wah-Wah parameters against the simulated optimum and the valley bottom nearest them.
+
+    Per (bias point, t_g, theta) with a Table S3 entry: A_m, f_m and beta of the global
+    optimum and of the local one reached from Table S3's point, and max_phi P2b at Table
+    S3's parameters, at the optimum and with DRAG (the paper quotes no P2b: NaN).
+    """
+    rows = []
+    for _, r in optima.dropna(subset=["Am_paper"]).iterrows():
+        where = f"Q_a W-W {r.theta}, tg = {r.tg_ns:g} ns, bias point {r.bias_point}"
+        for what, col, unit in (("A_m", "Am", "1"), ("f_m", "fm_MHz", "MHz"), ("beta", "beta_ns", "ns")):
+            rows.append(row(f"{what} of the simulated optimum, {where}", r[f"{col}_paper"], r[f"{col}_opt"], unit,
+                            "Table S3; Fig. S3"))
+            rows.append(row(f"{what} of the simulated valley bottom nearest Table S3, {where}", r[f"{col}_paper"],
+                            r[f"{col}_local"], unit, "Table S3; Fig. S3"))
+        for label, col in (("Table S3's parameters", "max_P2b_paper"), ("the simulated optimum", "max_P2b_opt"),
+                           ("DRAG", "max_P2b_drag")):
+            rows.append(row(f"max_phi P2b after four pulses at {label}, {where}", np.nan, r[col], "1",
+                            "Fig. S3; Supplement, Simulation"))
+    return scorecard_rows(rows) if rows else pd.DataFrame(columns=["quantity", "paper_value", "simulated_value",
+                                                                    "unit", "source"])

@@ -66,3 +66,23 @@ properties:
           pi: {type: number, default: 237.0}
           pi/2: {type: number, default: 319.0}
       pulse_parameters: {type: string, enum: [paper, calibrated], default: paper}
+  landscape:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      Am_min: {type: number, minimum: -1, maximum: 0, default: -1.0}
+      Am_max: {type: number, minimum: 0, maximum: 1, default: 1.0}
+      n_Am: {type: integer, minimum: 3, default: 41}
+      fm_min_MHz: {type: number, minimum: 0, default: 0.0}
+      fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 100.0}
+      n_fm: {type: integer, minimum: 2, default: 41}
+      n_phases: {type: integer, minimum: 1, default: 200}
+      n_pulses: {type: integer, minimum: 1, default: 4}
+      buffer_ns: {type: number, minimum: 0, default: 2.0}
+      beta_start_ns: {type: number, default: 0.5}
+      max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-2}
+      calibration_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, default: 1.0e-7}
+      max_iterations: {type: integer, minimum: 1, default: 40}
+      optimiser_starts: {type: integer, minimum: 1, default: 3}
+      optimiser_max_evals: {type: integer, minimum: 10, default: 200}

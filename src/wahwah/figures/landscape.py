@@ -1,0 +1,85 @@
+"""Fig. S3 (max_phi P2b against the Wah-Wah modulation) and the DRAG / Wah-Wah speed limit."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.colors import LogNorm
+
+THETA_LABELS = {"pi": r"$\pi$", "pi/2": r"$\pi/2$"}
+FIGS3_COLUMNS = ["bias_point", "tg_ns", "theta", "Am", "fm_MHz", "max_P2b", "gate_error", "internal_leakage",
+                 "valid"]
+BIAS_COLORS = {1: "#1f77b4", 2: "#d62728", 3: "#2ca02c"}
+
+
+def panel_frame(keys: dict, arrays: dict) -> pd.DataFrame:
+    """Tidy rows (FIGS3_COLUMNS) of one landscape panel's arrays."""
+    am, fm = np.meshgrid(arrays["Am"], arrays["fm_MHz"], indexing="ij")
+    frame = pd.DataFrame({"Am": am.ravel(), "fm_MHz": fm.ravel(), **{
+        k: arrays[k].ravel() for k in ("max_P2b", "gate_error", "internal_leakage", "valid")}})
+    for key, value in reversed(list(keys.items())):
+        frame.insert(0, key, value)
+    return frame[FIGS3_COLUMNS]
+
+
+def plot_figS3(data: pd.DataFrame, optima: pd.DataFrame, vmin: float = 1e-6):
+    """Image plots of max_phi P2b for pi and pi/2 (columns) of one (bias point, t_g).
+
+    Invalid points are grey; circles mark Table S3's manual optima, stars the simulated ones.
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(7.4, 3.2), sharey=True, constrained_layout=True)
+    norm = LogNorm(vmin=vmin, vmax=1.0)
+    image = None
+    for ax, theta in zip(axes, THETA_LABELS):
+        sel = data[data.theta == theta]
+        am, fm = np.sort(sel.Am.unique()), np.sort(sel.fm_MHz.unique())
+        values = sel.pivot(index="fm_MHz", columns="Am", values="max_P2b").loc[fm, am].to_numpy()
+        cmap = plt.get_cmap("viridis").copy()
+        cmap.set_bad("0.75")
+        image = ax.pcolormesh(am, fm, np.ma.masked_invalid(np.clip(values, vmin, None)), norm=norm, cmap=cmap,
+                              shading="nearest")
+        opt = optima[optima.theta == theta]
+        ax.plot(opt.Am_paper, opt.fm_MHz_paper, "o", mfc="none", mec="w", mew=1.5, ms=8, label="Table S3")
+        ax.plot(opt.Am_opt, opt.fm_MHz_opt, "*", color="#ff7f0e", mec="k", mew=0.5, ms=11, label="simulated optimum")
+        ax.set_xlabel(r"$A_m$")
+        ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
+    axes[0].set_ylabel(r"$\omega_m/2\pi$ (MHz)")
+    axes[1].legend(loc="upper right", fontsize=7, framealpha=0.8)
+    fig.colorbar(image, ax=axes, label=r"$\max_\phi P_2^b$")
+    keys = data.iloc[0]
+    fig.suptitle(f"bias point {keys.bias_point}, $t_g$ = {keys.tg_ns:g} ns", fontsize=9)
+    return fig
+
+
+def speed_limit_frame(optima: pd.DataFrame, deltas_MHz: dict[int, float]) -> pd.DataFrame:
+    """Tidy rows: bias_point, tg_ns, theta, envelope (drag / wahwah), max_P2b, gate_error, tg_delta."""
+    rows = []
+    for _, r in optima.iterrows():
+        for env, p2b, err in (("drag", r.max_P2b_drag, r.gate_error_drag), ("wahwah", r.max_P2b_opt, r.gate_error_opt)):
+            rows.append({"bias_point": r.bias_point, "tg_ns": r.tg_ns, "theta": r.theta, "envelope": env,
+                         "max_P2b": p2b, "gate_error": err,
+                         "tg_delta": r.tg_ns * abs(deltas_MHz[int(r.bias_point)]) * 1e-3})
+    return pd.DataFrame(rows).sort_values(["theta", "bias_point", "envelope", "tg_ns"], ignore_index=True)
+
+
+def plot_speed_limit(data: pd.DataFrame, deltas_MHz: dict[int, float]):
+    """max_phi P2b against t_g: DRAG (dashed) and the optimised Wah-Wah (solid), per bias point.
+
+    Dotted verticals: the speed limit 2 pi / |delta| of each bias point.
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.0), sharey=True, constrained_layout=True)
+    for ax, theta in zip(axes, THETA_LABELS):
+        sel = data[data.theta == theta]
+        for bias, group in sel.groupby("bias_point"):
+            color = BIAS_COLORS.get(int(bias), "k")
+            for env, ls in (("drag", "--"), ("wahwah", "-")):
+                g = group[group.envelope == env]
+                ax.semilogy(g.tg_ns, g.max_P2b, ls, marker="o", ms=3, color=color,
+                            label=f"bias {bias}, {'DRAG' if env == 'drag' else 'Wah-Wah'}")
+            ax.axvline(1e3 / abs(deltas_MHz[int(bias)]), color=color, ls=":", lw=1)
+        ax.set_xlabel(r"$t_g$ (ns)")
+        ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
+    axes[0].set_ylabel(r"$\max_\phi P_2^b$ after four $Q_a$ pulses")
+    axes[1].legend(fontsize=6, ncol=1, frameon=False, loc="lower left")
+    return fig

@@ -1,0 +1,118 @@
+# Fig. S3 leakage landscapes (one job per panel), the Wah-Wah optimiser, the optima table
+# beside Table S3, the speed-limit figure and the stage's scorecard rows.
+
+LANDSCAPE_CODE = src("device", "model", "pulses", "propagate", "gates", "strobe", "landscape")
+PANELS = [(b, f"{float(tg):g}", th) for b in BIAS_POINTS for tg in RUN["gate_times_ns"] for th in THETA_FILES]
+PANEL_NAMES = [f"bias{b}_tg{tg}_{th}" for b, tg, th in PANELS]
+FIGS3_MAIN = (1, 16.0)  # the paper's panels (b) and (d): bias point 1, t_g = 16 ns
+FIGS3_PANELS = sorted({(b, float(tg)) for b, tg, _ in PANELS})
+FIGS3_NAMES = ["figS3" if p == FIGS3_MAIN else f"figS3_bias{p[0]}_tg{p[1]:g}" for p in FIGS3_PANELS]
+
+
+wildcard_constraints:
+    tg=r"\d+(\.\d+)?",
+
+
+rule landscape:
+    input:
+        device=RUN["device"],
+        code=LANDSCAPE_CODE,
+    output:
+        "results/landscape/bias{bias}_tg{tg}_{theta}.npz",
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        pulses=RUN["pulses"],
+        numerics=RUN["numerics"],
+        landscape=RUN["landscape"],
+        theta=lambda wc: THETA_FILES[wc.theta],
+    log:
+        "results/logs/landscape/bias{bias}_tg{tg}_{theta}.log",
+    script:
+        "../scripts/landscape.py"
+
+
+rule landscape_optimum:
+    input:
+        landscape="results/landscape/bias{bias}_tg{tg}_{theta}.npz",
+        code=LANDSCAPE_CODE + src("optima", "runconfig"),
+    output:
+        "results/landscape/optimum_bias{bias}_tg{tg}_{theta}.csv",
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        pulses=RUN["pulses"],
+        numerics=RUN["numerics"],
+        landscape=RUN["landscape"],
+        theta=lambda wc: THETA_FILES[wc.theta],
+    log:
+        "results/logs/landscape_optimum/bias{bias}_tg{tg}_{theta}.log",
+    script:
+        "../scripts/landscape_optimum.py"
+
+
+rule wahwah_optima:
+    input:
+        expand("results/landscape/optimum_{panel}.csv", panel=PANEL_NAMES),
+    output:
+        "results/tables/wahwah_optima.csv",
+    log:
+        "results/logs/wahwah_optima.log",
+    script:
+        "../scripts/concat_tables.py"
+
+
+rule figS3:
+    input:
+        landscapes=expand("results/landscape/{panel}.npz", panel=PANEL_NAMES),
+        optima="results/tables/wahwah_optima.csv",
+        code=src("figures/style", "figures/landscape"),
+    output:
+        csv="results/figures/figS3.csv",
+        pdf=expand("results/figures/{name}.pdf", name=FIGS3_NAMES),
+        png=expand("results/figures/{name}.png", name=FIGS3_NAMES),
+    params:
+        panels=[(b, tg, THETA_FILES[th]) for b, tg, th in PANELS],
+        figures=FIGS3_PANELS,
+    log:
+        "results/logs/figures/figS3.log",
+    script:
+        "../scripts/fig_landscape.py"
+
+
+rule speed_limit:
+    input:
+        optima="results/tables/wahwah_optima.csv",
+        devices=expand("results/device/bias{bias}.json", bias=BIAS_POINTS),
+        code=src("figures/style", "figures/landscape"),
+    output:
+        pdf="results/figures/speed_limit.pdf",
+        png="results/figures/speed_limit.png",
+        csv="results/figures/speed_limit.csv",
+    log:
+        "results/logs/figures/speed_limit.log",
+    script:
+        "../scripts/fig_speed_limit.py"
+
+
+rule scorecard_landscape:
+    input:
+        optima="results/tables/wahwah_optima.csv",
+        code=src("scorecard"),
+    output:
+        "results/tables/scorecard/landscape.csv",
+    log:
+        "results/logs/scorecard/landscape.log",
+    script:
+        "../scripts/scorecard_landscape.py"
+
+
+localrules:
+    figS3,
+    speed_limit,
+    wahwah_optima,
+    scorecard_landscape,
+
+
+SCORECARD_PARTS.append("results/tables/scorecard/landscape.csv")
+ALL_TARGETS.extend(["results/tables/wahwah_optima.csv", *rules.figS3.output, *rules.speed_limit.output])
