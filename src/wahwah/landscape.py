@@ -232,17 +232,19 @@ def calibrated_point(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dic
 
 
 def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, starts: int, max_evals: int,
-             extra_starts=(), log=None) -> list[dict]:
+             extra_starts=(), max_gate_error: float | None = None, log=None) -> list[dict]:
     """Minimise max_phi P2b over (A_m, f_m) with (A_theta, beta) calibrated at every point.
 
     Nelder-Mead on log10(max_phi P2b), from the ``starts`` deepest grid valleys and from
     ``extra_starts`` ((A_m, f_m) pairs, e.g. Table S3's), within the grid's bounds; each
-    point is calibrated from the nearest valid grid point. Invalid points (gate error above
-    ``max_gate_error`` included) are rejected. Returns one :func:`point` dict per start
-    (with Am, fm_MHz, start_Am, start_fm_MHz), in the order of the starts.
+    point is calibrated from the nearest valid grid point. Invalid points and points with a
+    gate error above ``max_gate_error`` (default: the panel's) are rejected. Returns one :func:`point` dict per start
+    (with Am, fm_MHz, start_Am, start_fm_MHz and feasible: valid and within the gate-error
+    cap), in the order of the starts.
     """
     lo, hi = np.array([Am.min(), fm_MHz.min()]), np.array([Am.max(), fm_MHz.max()])
     scale = _spacing(Am, fm_MHz)
+    cap = panel.max_gate_error if max_gate_error is None else max_gate_error
     cache = {}
 
     def at(z) -> dict:
@@ -256,9 +258,10 @@ def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, start
         if np.any(z < lo) or np.any(z > hi):
             return 10.0
         r = at(z)
-        return float(np.log10(max(r["max_P2b"], 1e-16))) if r["valid"] else 10.0
+        return float(np.log10(max(r["max_P2b"], 1e-16))) if r["valid"] and r["gate_error"] <= cap else 10.0
 
-    candidates = [(Am[i], fm_MHz[j]) for i, j in valleys(grid["max_P2b"], starts)] + list(extra_starts)
+    allowed = np.where(grid["gate_error"] <= cap, grid["max_P2b"], np.nan)
+    candidates = [(Am[i], fm_MHz[j]) for i, j in valleys(allowed, starts)] + list(extra_starts)
     results = []
     for z0 in candidates:
         y0 = np.asarray(z0, float) / scale
@@ -270,5 +273,5 @@ def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, start
             log(f"start (A_m, f_m) = ({z0[0]:+.3f}, {z0[1]:.2f} MHz) -> ({z[0]:+.4f}, {z[1]:.3f} MHz): "
                 f"log10 max P2b = {res.fun:.3f} ({res.nfev} evaluations)")
         results.append({"Am": float(z[0]), "fm_MHz": float(z[1]), "start_Am": float(z0[0]),
-                        "start_fm_MHz": float(z0[1]), **at(z)})
+                        "start_fm_MHz": float(z0[1]), "feasible": res.fun < 10.0, **at(z)})
     return results
