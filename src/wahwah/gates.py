@@ -144,7 +144,6 @@ class BatchCalibration:
 
 
 _STENCIL = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0], [1.0, 1.0]])
-_TRIALS = np.array([1.0, 0.25])
 
 
 def calibrate_batch(propagate, theta: float, x0, beta0, tol: float = 1e-7, max_iter: int = 40,
@@ -182,18 +181,13 @@ def calibrate_batch(propagate, theta: float, x0, beta0, tol: float = 1e-7, max_i
         descent = -g / np.maximum(np.abs(np.column_stack([hxx, hbb])), 1e-12)
         s = np.where(positive[:, None], newton, descent)
         s *= np.minimum(1.0, np.min(box[a] / np.maximum(np.abs(s), 1e-300), axis=1))[:, None]
-        trials = p[a, None, :] + _TRIALS[None, :, None] * s[:, None, :]
-        ut = propagate(np.repeat(a, 2), trials[..., 0].ravel(), trials[..., 1].ravel())
-        ut = ut.reshape((m, 2) + ut.shape[1:])
+        trial = p[a] + s
+        ut = propagate(a, trial[:, 0], trial[:, 1])
         ft = gate_errors(ut, theta)
-        best = np.argmin(np.where(np.isfinite(ft), ft, np.inf), axis=1)
-        rows = np.arange(m)
-        better = ft[rows, best] < f0
+        better = ft < f0
         done = positive & (np.max(np.abs(s), axis=1) < tol)
         acc = a[better]
-        p[acc] = trials[better, best[better]]
-        f[acc] = ft[better, best[better]]
-        u[acc] = ut[better, best[better]]
+        p[acc], f[acc], u[acc] = trial[better], ft[better], ut[better]
         box[acc] = radius
         rejected = ~better & ~done
         box[a[rejected]] = np.maximum(0.25 * np.abs(s[rejected]), 1e-3 * tol)

@@ -6,8 +6,9 @@ At every grid point the Q_a pulse is calibrated (A_theta and beta, the criterion
 map is the largest final P2b over ``n_phases`` values of phi in [0, 2 pi). One Q_b
 propagator per point serves every phase (a drive phase is a frame rotation). Pulses are
 calibrated a grid row (fixed A_m, all f_m) at a time, rows from A_m = 0 outward, each
-row warm-started from its neighbour nearer A_m = 0. Points without a valid pulse (no
-in-phase area, failed calibration, gate error above ``max_gate_error``) are invalid: NaN.
+row warm-started by linear extrapolation from the two rows nearer A_m = 0. Points
+without a valid pulse (no in-phase area, failed calibration, gate error above
+``max_gate_error``) are invalid: NaN.
 """
 
 from __future__ import annotations
@@ -181,13 +182,14 @@ def landscape(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, log=None) -> dic
     order = [zero] + [k for pair in zip(range(zero + 1, len(Am)), range(zero - 1, -1, -1)) for k in pair]
     order += [k for k in range(len(Am)) if k not in order]
     for k in order:
-        nearer = k - 1 if k > zero else k + 1
-        if k == zero:
-            x0, b0 = np.full(len(fm_MHz), x_seed), np.full(len(fm_MHz), beta_seed)
-        else:
-            x0, b0 = grid["x"][nearer].copy(), grid["beta_ns"][nearer].copy()
-            lost = ~np.isfinite(x0)
-            x0[lost], b0[lost] = x_seed, beta_seed
+        x0, b0 = np.full(len(fm_MHz), x_seed), np.full(len(fm_MHz), beta_seed)
+        if k != zero:  # from the rows nearer A_m = 0: linear extrapolation, else the neighbour
+            s = 1 if k > zero else -1
+            near = np.array([grid["x"][k - s], grid["beta_ns"][k - s]])
+            far = np.array([grid["x"][k - 2 * s], grid["beta_ns"][k - 2 * s]]) if abs(k - zero) >= 2 else near
+            guess = np.where(np.isfinite(far), 2 * near - far, near)
+            take = np.isfinite(guess[0])
+            x0[take], b0[take] = guess[0][take], guess[1][take]
         row = evaluate(panel, np.full(len(fm_MHz), Am[k]), fm_MHz, x0, b0)
         for key in FIELDS:
             grid[key][k] = row[key]
