@@ -6,7 +6,8 @@ and beta calibrated), Table S3's Wah-Wah (its A_m, f_m and beta, A_theta calibra
 (least max_phi P2b over the grid valleys refined by Nelder-Mead). Where Table S3 has the
 pulse, the optimiser only accepts gate errors no larger than that of Table S3's pulse
 (so the optimum is at least as good on both counts). ``local`` is the optimum reached
-from Table S3's point, i.e. the bottom of the valley the paper found.
+from Table S3's point under the landscape's own gate-error threshold only, i.e. the
+bottom of the map's valley in which the paper's manual optimum lies.
 """
 
 from __future__ import annotations
@@ -55,7 +56,7 @@ def optimum_row(panel: Panel, keys: dict, Am: np.ndarray, fm_MHz: np.ndarray, gr
             "fm_MHz_local", "beta_ns_local", "max_P2b_local", "gate_error_local")
     row.update(dict.fromkeys(cols, NAN))
     if paper:
-        cal = next(r for r in runs if (r["start_Am"], r["start_fm_MHz"]) == extra[0])
+        cal = optimise(panel, Am, fm_MHz, grid, 0, max_evals, extra_starts=extra, log=log)[0]
         start = calibrated_point(panel, Am, fm_MHz, grid, paper["Am"], paper["fm_MHz"])
         row.update({"Am_paper": paper["Am"], "fm_MHz_paper": paper["fm_MHz"], "beta_ns_paper": paper["beta_ns"],
                     "A_theta_MHz_paper": fixed["A_theta_MHz"], "max_P2b_paper": fixed["max_P2b"],

@@ -63,23 +63,26 @@ def speed_limit_frame(optima: pd.DataFrame, deltas_MHz: dict[int, float]) -> pd.
     return pd.DataFrame(rows).sort_values(["theta", "bias_point", "envelope", "tg_ns"], ignore_index=True)
 
 
-def plot_speed_limit(data: pd.DataFrame, deltas_MHz: dict[int, float]):
+def plot_speed_limit(data: pd.DataFrame, deltas_MHz: dict[int, float], floor: float = 1e-12):
     """max_phi P2b against t_g: DRAG (dashed) and the optimised Wah-Wah (solid), per bias point.
 
-    Dotted verticals: the speed limit 2 pi / |delta| of each bias point.
+    Dotted verticals: the speed limit 2 pi / |delta| of each bias point. Values below
+    ``floor`` (numerically exact cancellations) are drawn at the floor.
     """
-    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.0), sharey=True, constrained_layout=True)
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.4), sharey=True, layout="constrained")
     for ax, theta in zip(axes, THETA_LABELS):
         sel = data[data.theta == theta]
         for bias, group in sel.groupby("bias_point"):
             color = BIAS_COLORS.get(int(bias), "k")
             for env, ls in (("drag", "--"), ("wahwah", "-")):
                 g = group[group.envelope == env]
-                ax.semilogy(g.tg_ns, g.max_P2b, ls, marker="o", ms=3, color=color,
+                ax.semilogy(g.tg_ns, np.maximum(g.max_P2b, floor), ls, marker="o", ms=3, color=color,
                             label=f"bias {bias}, {'DRAG' if env == 'drag' else 'Wah-Wah'}")
             ax.axvline(1e3 / abs(deltas_MHz[int(bias)]), color=color, ls=":", lw=1)
         ax.set_xlabel(r"$t_g$ (ns)")
         ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
     axes[0].set_ylabel(r"$\max_\phi P_2^b$ after four $Q_a$ pulses")
-    axes[1].legend(fontsize=6, ncol=1, frameon=False, loc="lower left")
+    axes[0].set_ylim(floor / 3, 3.0)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     return fig
