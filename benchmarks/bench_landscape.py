@@ -57,7 +57,7 @@ def main() -> None:
         targets = [f"results/landscape/bias{b}_tg{float(tg):g}_{th}.npz" for b in cfg["bias_points"]
                    for tg in cfg["gate_times_ns"] for th in ("pi", "pi2")]
         start = time.perf_counter()
-        subprocess.run(["snakemake", "--cores", "2", "--forcerun", "landscape", "--quiet", "all", *targets],
+        subprocess.run(["snakemake", *targets, "--cores", "2", "--forcerun", "landscape", "--quiet"],
                        check=True, env={**os.environ, "OMP_NUM_THREADS": "1"})
         print(f"default landscape set ({len(targets)} panels), snakemake --cores 2: "
               f"{time.perf_counter() - start:.1f} s wall")
