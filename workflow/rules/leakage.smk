@@ -22,7 +22,7 @@ rule landscape:
     params:
         device=RUN["device"],
         overrides=RUN["device_overrides"],
-        pulses=RUN["pulses"],
+        pulses={k: v for k, v in RUN["pulses"].items() if k != "table"},  # Table S3 is not used here
         numerics=RUN["numerics"],
         landscape=RUN["landscape"],
         theta=lambda wc: THETA_FILES[wc.theta],

@@ -18,6 +18,6 @@ seconds = time.perf_counter() - start
 log.info("%d points (%d valid) in %.2f s: %.2f ms per calibrated point", grid["valid"].size,
          grid["valid"].sum(), seconds, 1e3 * seconds / max(grid["valid"].sum(), 1))
 meta = {"bias_point": int(wc.bias), "tg_ns": float(wc.tg), "theta": p.theta, "landscape": p.landscape,
-        "pulses": {k: v for k, v in p.pulses.items() if k != "table"}, "numerics": p.numerics,
+        "pulses": p.pulses, "numerics": p.numerics,
         "seconds": seconds}
 write_arrays(snakemake.output[0], meta, Am=Am, fm_MHz=fm, **grid)
