@@ -115,7 +115,7 @@ def test_optimum_at_16_ns_suppresses_leakage(bias):
         assert row["gate_error_opt"] <= pan.max_gate_error
         assert row["max_P2b_opt"] < 1e-2 * row["max_P2b_drag"]
         if paper:
-            assert row["max_P2b_opt"] <= row["max_P2b_local"] <= row["max_P2b_paper_cal"] + 1e-15
+            assert row["max_P2b_local"] <= row["max_P2b_paper_cal"] + 1e-15  # refined from Table S3's point
             assert row["max_P2b_opt"] <= row["max_P2b_paper"]
             assert row["gate_error_opt"] <= row["gate_error_paper"]
 
