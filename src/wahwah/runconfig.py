@@ -47,6 +47,7 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
     for i, row in enumerate(cfg["pulses"]["table"]):
         if counts[table_key(row)] > 1:
             fail(["pulses", "table", i], f"duplicate row for {table_key(row)}; allowed: one row per gate")
+
     def check_stage(section: str, envelopes: tuple, purpose: str) -> None:
         """A stage's bias point and gate time are simulated and Table S3 has its Q_a pulses."""
         stage = cfg[section]
@@ -68,4 +69,12 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
         fail(["decoherence", "virtual_z", "coupling_scan", "max"], "must exceed coupling_scan.min")
     if dec["idling"]["t_max_us"] > dec["t_max_us"]:
         fail(["decoherence", "idling", "t_max_us"], f"must not exceed decoherence.t_max_us = {dec['t_max_us']}")
+    land = cfg["landscape"]
+    if land["n_Am"] > 1:
+        k = -land["Am_min"] * (land["n_Am"] - 1) / (land["Am_max"] - land["Am_min"])
+        if abs(k - round(k)) > 1e-9:
+            fail(["landscape", "n_Am"], f"the A_m grid from {land['Am_min']} to {land['Am_max']} with "
+                 f"{land['n_Am']} points misses A_m = 0 (the DRAG column); allowed: e.g. an odd n_Am on [-1, 1]")
+    if land["fm_max_MHz"] <= land["fm_min_MHz"]:
+        fail(["landscape", "fm_max_MHz"], f"must exceed fm_min_MHz = {land['fm_min_MHz']}")
     return cfg, device
