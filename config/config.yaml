@@ -80,7 +80,7 @@ decoherence:                    # open-system engine, Table S2 coherence, virtua
     axes: [x, y]                # rotation axes of the driven pulses
     qb_drive_coupling_to_qa: derived   # derived (Rabi table) | fitted (9.3 deg per pi) | a number
     coupling_scan: {min: 0.25, max: 2.5, points: 10}   # lambda_1 of the omega_01^b drive on Q_a
-    optima_table: null          # path of wahwah_optima.csv: adds 'optimised' Wah-Wah rows
+    optima_table: results/tables/wahwah_optima.csv   # optimised Wah-Wah pulses of the landscape stage (null: paper rows only)
   idling:
     transmon: qb
     t_max_us: 4.0

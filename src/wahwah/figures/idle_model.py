@@ -18,5 +18,5 @@ def plot(frame: pd.DataFrame):
     ax.set_title(f"{name} true idling: $T_1$ = {r.T1_us:g} $\\mu$s, $T_\\varphi$ = {r.Tphi_us:.3f} $\\mu$s", fontsize=8)
     ax.set_xlabel(r"idling time $t_i$ ($\mu$s)")
     ax.set_ylabel("fidelity")
-    ax.legend(frameon=False, fontsize=6, ncol=1, loc="center right")
+    ax.legend(frameon=False, fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     return fig

@@ -84,5 +84,7 @@ def plot_speed_limit(data: pd.DataFrame, deltas_MHz: dict[int, float], floor: fl
     axes[0].set_ylabel(r"$\max_\phi P_2^b$ after four $Q_a$ pulses")
     axes[0].set_ylim(floor / 3, 3.0)
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False,
+               handlelength=3.5)
+    fig.suptitle(r"dotted: speed limit $2\pi/|\delta|$ of each bias point", fontsize=8)
     return fig
