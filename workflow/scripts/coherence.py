@@ -2,18 +2,17 @@
 
 import pandas as pd
 
-from common import logger
+from common import logger, open_system_of
 from wahwah.coherence import coherence_experiments
-from wahwah.device import TRANSMONS, load_device
-from wahwah.engine import row_superops, system_from_settings
+from wahwah.device import TRANSMONS
+from wahwah.engine import row_superops
 from wahwah.gateset import select_gate
 from wahwah.io import write_table
 
 log = logger(snakemake)
 p = snakemake.params
 s = p.settings
-device = load_device(p.device, s["bias_point"], p.overrides)
-system = system_from_settings(device, p.numerics, s)
+system = open_system_of(snakemake)
 gates = pd.read_csv(snakemake.input.gates)
 traces, results = [], []
 for k in TRANSMONS:

@@ -16,3 +16,14 @@ def logger(snakemake) -> logging.Logger:
     handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
     log.addHandler(handler)
     return log
+
+
+def open_system_of(snakemake, bias_point=None):
+    """The open system a decoherence-stage job simulates (at the stage's bias point by default)."""
+    from wahwah.device import load_device
+    from wahwah.engine import system_from_settings
+
+    p = snakemake.params
+    bias = p.settings["bias_point"] if bias_point is None else bias_point
+    device = load_device(p.device, bias, p.overrides)
+    return system_from_settings(device, p.numerics, p.settings)

@@ -2,17 +2,14 @@
 
 import numpy as np
 
-from common import logger
-from wahwah.device import load_device
-from wahwah.engine import system_from_settings
+from common import logger, open_system_of
 from wahwah.idling import idle_fidelities
 from wahwah.io import write_table
 
 log = logger(snakemake)
 p = snakemake.params
 s = p.settings
-device = load_device(p.device, s["bias_point"], p.overrides)
-system = system_from_settings(device, p.numerics, s)
+system = open_system_of(snakemake)
 times = np.linspace(0.0, s["idling"]["t_max_us"], s["idling"]["points"])
 frame = idle_fidelities(system, s["idling"]["transmon"], times)
 log.info("max |F2 sim - model| = %.3g", (frame.simulated - frame.model)[frame.quantity == "F2"].abs().max())

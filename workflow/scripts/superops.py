@@ -4,15 +4,14 @@ import time
 
 import pandas as pd
 
-from common import logger
-from wahwah.device import TRANSMONS, load_device
-from wahwah.engine import row_superops, system_from_settings
+from common import logger, open_system_of
+from wahwah.device import TRANSMONS
+from wahwah.engine import row_superops
 from wahwah.io import write_table
 
 log = logger(snakemake)
 p = snakemake.params
-device = load_device(p.device, int(snakemake.wildcards.bias), p.overrides)
-system = system_from_settings(device, p.numerics, p.settings)
+system = open_system_of(snakemake, int(snakemake.wildcards.bias))
 log.info("ensemble members: %s", {k: len(w) for k, w in system.weights.items()})
 gates = pd.read_csv(snakemake.input.gates)
 rows = []

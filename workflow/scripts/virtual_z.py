@@ -2,17 +2,14 @@
 
 import pandas as pd
 
-from common import logger
-from wahwah.device import load_device
-from wahwah.engine import system_from_settings
+from common import logger, open_system_of
 from wahwah.io import write_json, write_table
 from wahwah.virtualz import VirtualZRun, optimised_gates
 
 log = logger(snakemake)
 p = snakemake.params
 s = p.settings
-device = load_device(p.device, s["bias_point"], p.overrides)
-system = system_from_settings(device, p.numerics, s)
+system = open_system_of(snakemake)
 gates = pd.read_csv(snakemake.input.gates)
 keys = dict(tg_ns=float(s["tg_ns"]), parameters=s["pulse_parameters"])
 vz = {**s["virtual_z"], "pulse_parameters": s["pulse_parameters"]}
