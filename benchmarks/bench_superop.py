@@ -49,10 +49,11 @@ def main() -> None:
     settings = {**cfg["decoherence"], "superop_dt_ns": args.dt_ns}
     device = load_device(ROOT / cfg["device"], settings["bias_point"])
     system = system_from_settings(device, cfg["numerics"], settings)
-    op = driven_transmon(device, "qa", "qa", 3)
+    levels = cfg["numerics"]["levels"]
+    op = driven_transmon(device, "qa", "qa", levels)
     gate = calibrate(op, Shape(16.0, 0.9, 12.5, 0.9), np.pi, 1.0, args.dt_ns, fix_beta=True)
     shape, amp = gate.shape, gate.amplitude
-    one = open_transmon(driven_transmon(device, "qb", "qa", 3), system.noise["qb"], system.detunings["qb"][:1])
+    one = open_transmon(driven_transmon(device, "qb", "qa", levels), system.noise["qb"], system.detunings["qb"][:1])
     members = {k: len(w) for k, w in system.weights.items()}
     rows = [("gate superoperator, 1 transmon x 1 member (16 ns, Q_a Wah-Wah pi on Q_b)", "ms",
              1e3 * median_time(lambda: pulse_superop(one, shape, amp, args.dt_ns), args.repeats)),
@@ -60,19 +61,20 @@ def main() -> None:
              1e3 * median_time(lambda: gate_superops(system, shape, amp, "qa"), args.repeats))]
     g = gate_superops(system, shape, amp, "qa")
     s = g.superops["qb"][0]
-    rho = vec(np.diag([0.5, 0.5, 0.0]).astype(complex))
-    rows.append(("apply a cached gate to a density matrix (9 x 9 @ 9)", "us",
+    rho = vec(np.diag([0.5, 0.5] + [0.0] * (levels - 2)).astype(complex))
+    rows.append((f"apply a cached gate to a density matrix ({levels**2} x {levels**2} @ {levels**2})", "us",
                  1e6 * median_time(lambda: s @ rho, args.repeats, 10000)))
     rows.append(("apply with phase / start-time conjugation", "us",
                  1e6 * median_time(lambda: with_phase(s, 1.234) @ rho, args.repeats, 10000)))
-    stack, rhos = g.superops["qb"], np.broadcast_to(rho, (len(g.superops["qb"]), 9)).copy()
+    stack, rhos = g.superops["qb"], np.broadcast_to(rho, (len(g.superops["qb"]), levels**2)).copy()
     rows.append((f"apply with conjugation to all {len(stack)} Q_b members", "us",
                  1e6 * median_time(lambda: np.einsum("mij,mj->mi", with_phase(stack, 1.234), rhos), args.repeats, 2000)))
     rows.append(("exact idle superoperator, all Q_a members (quasi-static)", "us",
                  1e6 * median_time(lambda: system.idle("qa", 123.0), args.repeats, 200)))
     rows.append(("exact idle of all Q_b member states (with jumps if correlated)", "us",
                  1e6 * median_time(lambda: system.idle_apply("qb", 123.0, rhos), args.repeats, 200)))
-    reg = Register(system, {"qa": np.array([1, 0, 0]), "qb": np.array([1, 0, 0])})
+    ground = np.eye(levels)[0]
+    reg = Register(system, {"qa": ground, "qb": ground})
     rows.append(("Register: one pulse on both transmons (all members, conjugation, jumps)", "us",
                  1e6 * median_time(lambda: reg.pulse(g, 0.3), args.repeats, 200)))
     print(f"medians of {args.repeats} repeats, dt = {args.dt_ns} ns, members {members}, "
