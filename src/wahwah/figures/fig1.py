@@ -52,10 +52,29 @@ def _levels(ax, summary: dict) -> None:
     ax.set_ylabel("level energy / h (GHz)")
 
 
+def _transitions(ax, summary: dict) -> None:
+    """The four transition frequencies on one axis, delta between omega_01^a and omega_12^b."""
+    qa, qb = summary["transmons"]["qa"], summary["transmons"]["qb"]
+    lines = [(qa["f01_GHz"], r"$\omega_{01}^a$", COLORS["1"], "-"), (qa["f12_GHz"], r"$\omega_{12}^a$", COLORS["2"], "-"),
+             (qb["f01_GHz"], r"$\omega_{01}^b$", COLORS["1"], "--"), (qb["f12_GHz"], r"$\omega_{12}^b$", COLORS["2"], "--")]
+    for f, label, color, ls in lines:
+        ax.axvline(f, color=color, lw=1.5, ls=ls)
+        ax.text(f, 1.02, label, ha="center", va="bottom", fontsize=7, transform=ax.get_xaxis_transform())
+    ax.annotate("", xy=(qb["f12_GHz"], 0.4), xytext=(qa["f01_GHz"], 0.4),
+                xycoords=ax.get_xaxis_transform(), arrowprops={"arrowstyle": "<->", "lw": 0.8})
+    ax.text((qa["f01_GHz"] + qb["f12_GHz"]) / 2, 0.1, r"$\delta$", ha="center", fontsize=8,
+            transform=ax.get_xaxis_transform())
+    ax.set_yticks([])
+    ax.set_xlabel("transition frequency / 2$\\pi$ (GHz); solid $Q_a$, dashed $Q_b$", fontsize=7)
+
+
 def plot(summary: dict, envelopes: pd.DataFrame):
-    """Fig. 1 as three panels; returns the figure."""
-    fig, axes = plt.subplots(1, 3, figsize=(9.0, 3.0), gridspec_kw={"width_ratios": [1.2, 1, 1]})
-    _levels(axes[0], summary)
+    """Fig. 1: (a) levels and transitions, (b) DRAG and (c) Wah-Wah envelopes; returns the figure."""
+    fig = plt.figure(figsize=(9.0, 3.6), layout="constrained")
+    grid = fig.add_gridspec(2, 3, width_ratios=[1.2, 1, 1], height_ratios=[4, 1])
+    _levels(fig.add_subplot(grid[0, 0]), summary)
+    _transitions(fig.add_subplot(grid[1, 0]), summary)
+    axes = [None, fig.add_subplot(grid[:, 1]), fig.add_subplot(grid[:, 2])]
     for ax, (panel, title) in zip(axes[1:], (("b", "(b) DRAG"), ("c", "(c) Wah-Wah"))):
         sel = envelopes[envelopes.panel == panel]
         for quad, trace in sel.groupby("quadrature"):
@@ -66,5 +85,4 @@ def plot(summary: dict, envelopes: pd.DataFrame):
         ax.set_xlabel("time $t$ (ns)")
         ax.legend(frameon=False)
     axes[1].set_ylabel("envelope (MHz)")
-    fig.tight_layout()
     return fig
