@@ -15,7 +15,7 @@ rule scorecard_foundation:
         "../scripts/scorecard_foundation.py"
 
 
-SCORECARD_PARTS.append("results/tables/scorecard/foundation.csv")
+SCORECARD_PARTS.insert(0, "results/tables/scorecard/foundation.csv")  # foundation rows first
 
 
 rule scorecard:
