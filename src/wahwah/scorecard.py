@@ -71,9 +71,10 @@ def gate_rows(gates: pd.DataFrame) -> list[dict]:
         if key in cal.index:
             rows.append(row(f"beta of {r.target} {r.envelope} {r.theta}, tg = {r.tg_ns:g} ns, bias point "
                             f"{r.bias_point}", r.beta_paper_ns, cal.loc[key, "beta_ns"], "ns", "Table S3"))
-    ww = paper[paper.envelope == "wahwah"]
+    ww = paper[(paper.envelope == "wahwah") & (paper.bias_point == 1)]  # tuned there by hand
     if len(ww):
-        rows.append(row("accuracy of the area-preserving A_theta estimate (max |A/A_est - 1|, Wah-Wah)",
+        rows.append(row("accuracy of the area-preserving A_theta estimate "
+                        "(max |A/A_est - 1|, Wah-Wah, bias point 1)",
                         0.004, float(ww.area_estimate_error.abs().max()), "1", "Supplement, Pulse tuning"))
     drag = paper[(paper.envelope == "drag")].set_index(["bias_point", "tg_ns", "target", "theta"])
     ratios = [drag.loc[(b, t, q, "pi/2"), "A_theta_MHz"] / drag.loc[(b, t, q, "pi"), "A_theta_MHz"]
