@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from wahwah.engine import GateSuperops, gate_superops
-from wahwah.gateset import MHZ_PER_RAD_NS
+from wahwah.pulses import MHZ_PER_RAD_NS
 from wahwah.superop import frame_phases
 from wahwah.virtualz import (AXES, VirtualZRun, echo_phases, fit_coupling, optimised_gates, phase_per_pulse,
                              with_coupling)

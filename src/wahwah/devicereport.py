@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from .device import TRANSMONS, Device
+from .pulses import MHZ_PER_RAD_NS
 
 
 def device_summary(device: Device, levels: int) -> dict:
@@ -22,7 +21,7 @@ def device_summary(device: Device, levels: int) -> dict:
         out["drives"][drive] = {
             "carrier_GHz": device.carrier_GHz(drive),
             "couplings": {k: device.lambdas(drive, k, levels).tolist() for k in TRANSMONS},
-            "frame_energies_MHz": {k: (device.frame_energies(k, drive, levels) * 1e3 / (2 * np.pi)).tolist()
+            "frame_energies_MHz": {k: (device.frame_energies(k, drive, levels) * MHZ_PER_RAD_NS).tolist()
                                    for k in TRANSMONS},
         }
     return out

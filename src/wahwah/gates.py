@@ -18,6 +18,9 @@ from .propagate import pulse_propagator
 from .pulses import Shape, area_amplitude
 
 
+ANGLE_TOLERANCE = 0.1  # relative: a calibrated gate may miss theta by at most 10 %
+
+
 class CalibrationError(RuntimeError):
     """No pulse of the given shape realises the requested rotation."""
 
@@ -125,7 +128,7 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
     a = x[0] * first
     u = pulse_propagator(op, shape, a, dt_ns)
     angle = rotation_angle(u)
-    if abs(angle - theta) > 0.1 * theta:
+    if abs(angle - theta) > ANGLE_TOLERANCE * theta:
         raise CalibrationError(f"best pulse rotates by {angle:.4g} rad, not {theta:.4g}")
     return CalibratedGate(shape, a, first, internal_leakage(u), gate_error(u, theta), angle,
                           virtual_z(u, theta))

@@ -16,10 +16,9 @@ import pandas as pd
 from .device import Device
 from .gates import CalibratedGate, calibrate
 from .model import driven_transmon
-from .pulses import THETAS, Shape, sampled_waveform
+from .pulses import MHZ_PER_RAD_NS, THETAS, Shape, sampled_waveform
 from .runconfig import table_key
 
-MHZ_PER_RAD_NS = 1e3 / (2 * np.pi)
 
 
 @dataclass(frozen=True)

@@ -19,14 +19,11 @@ import numpy as np
 from scipy.optimize import minimize
 
 from .device import Device
-from .gates import calibrate, calibrate_batch, internal_leakages, rotation_angles
+from .gates import ANGLE_TOLERANCE, calibrate, calibrate_batch, internal_leakages, rotation_angles
 from .model import DrivenTransmon, driven_transmon
 from .propagate import node_times, pulse_propagators
-from .pulses import THETAS, Shape, has_area
+from .pulses import MHZ_PER_RAD_NS, THETAS, Shape, has_area
 from .strobe import INITIAL_STATES, embed, train_propagators
-
-MHZ_PER_RAD_NS = 1e3 / (2 * np.pi)
-ANGLE_TOLERANCE = 0.1  # relative, as in gates.calibrate
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ import pandas as pd
 from scipy.integrate import quad
 
 THETAS = {"pi": np.pi, "pi/2": np.pi / 2}
+MHZ_PER_RAD_NS = 1e3 / (2 * np.pi)  # Omega / 2pi in MHz per rad/ns
 
 
 @dataclass(frozen=True)
@@ -94,5 +95,4 @@ def sampled_waveform(shape: Shape, amplitude: float, rate_GSps: float, phase_rad
     t = (np.arange(n) + 0.5) / rate_GSps
     omega_i, omega_q = shape.unit_envelopes(t)
     omega_i, omega_q = rotate(amplitude * omega_i, amplitude * omega_q, phase_rad)
-    scale = 1e3 / (2 * np.pi)
-    return pd.DataFrame({"t_ns": t, "I_MHz": omega_i * scale, "Q_MHz": omega_q * scale})
+    return pd.DataFrame({"t_ns": t, "I_MHz": omega_i * MHZ_PER_RAD_NS, "Q_MHz": omega_q * MHZ_PER_RAD_NS})

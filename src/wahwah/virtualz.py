@@ -21,7 +21,7 @@ from scipy.optimize import brentq
 from .coherence import ground
 from .engine import GateSuperops, OpenSystem, Register, gate_superops, row_superops
 from .gateset import select_gate
-from .pulses import Shape
+from .pulses import MHZ_PER_RAD_NS, Shape
 
 AXES = {"x": 0.0, "y": np.pi / 2}
 
@@ -77,7 +77,7 @@ def optimised_gates(optima: pd.DataFrame, bias_point: int, tg_ns: float, sigma_o
     for _, r in sel.iterrows():
         shape = Shape(float(tg_ns), float(r.Am_opt), float(r.fm_MHz_opt), float(r.beta_ns_opt),
                       sigma_ns=sigma_over_tg * tg_ns, edge_offset=edge_offset)
-        out[str(r.theta)] = (shape, 2 * np.pi * 1e-3 * float(r.A_theta_MHz_opt))
+        out[str(r.theta)] = (shape, float(r.A_theta_MHz_opt) / MHZ_PER_RAD_NS)
     return out
 
 

@@ -6,8 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..gateset import MHZ_PER_RAD_NS
-from ..pulses import Shape
+from ..pulses import MHZ_PER_RAD_NS, Shape
 from .style import COLORS, QUADRATURE_COLORS
 
 
