@@ -9,11 +9,11 @@ from pathlib import Path
 
 import numpy as np
 
-from wahwah.device import load_device
-from wahwah.gates import calibrate
-from wahwah.model import driven_pair
-from wahwah.propagate import pulse_propagator
-from wahwah.pulses import Shape
+from wahwah.physics.device import load_device
+from wahwah.control.gates import calibrate
+from wahwah.physics.model import driven_pair
+from wahwah.physics.propagate import pulse_propagator
+from wahwah.physics.pulses import Shape
 
 ROOT = Path(__file__).resolve().parents[1]
 

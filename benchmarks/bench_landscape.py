@@ -23,9 +23,9 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from wahwah.device import load_device  # noqa: E402
-from wahwah.landscape import grid_axes, landscape, make_panel  # noqa: E402
-from wahwah.runconfig import validate_run_config  # noqa: E402
+from wahwah.physics.device import load_device  # noqa: E402
+from wahwah.control.landscape import grid_axes, landscape, make_panel  # noqa: E402
+from wahwah.config.runconfig import validate_run_config  # noqa: E402
 
 
 def main() -> None:

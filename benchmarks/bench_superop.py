@@ -13,13 +13,13 @@ from pathlib import Path
 
 import numpy as np
 
-from wahwah.device import load_device
-from wahwah.engine import Register, gate_superops, system_from_settings
-from wahwah.runconfig import validate_run_config
-from wahwah.gates import calibrate
-from wahwah.model import driven_transmon
-from wahwah.pulses import Shape
-from wahwah.superop import open_transmon, pulse_superop, vec, with_phase
+from wahwah.physics.device import load_device
+from wahwah.physics.engine import Register, gate_superops, system_from_settings
+from wahwah.config.runconfig import validate_run_config
+from wahwah.control.gates import calibrate
+from wahwah.physics.model import driven_transmon
+from wahwah.physics.pulses import Shape
+from wahwah.physics.superop import open_transmon, pulse_superop, vec, with_phase
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -5,11 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from wahwah.device import load_device
-from wahwah.engine import open_system
-from wahwah.gates import calibrate
-from wahwah.model import driven_pair, driven_transmon
-from wahwah.pulses import THETAS, Shape
+from wahwah.physics.device import load_device
+from wahwah.physics.engine import open_system
+from wahwah.control.gates import calibrate
+from wahwah.physics.model import driven_pair, driven_transmon
+from wahwah.physics.pulses import THETAS, Shape
 
 ROOT = Path(__file__).resolve().parents[1]
 DEVICE_FILE = ROOT / "config" / "devices" / "vesterinen2014.yaml"

@@ -4,8 +4,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from wahwah.engine import Register, gate_superops, open_system
-from wahwah.decoherence import noise_from_table
+from wahwah.physics.engine import Register, gate_superops, open_system
+from wahwah.physics.decoherence import noise_from_table
 
 
 def test_cache_hit_and_miss(tmp_path, device, system, pulses):

@@ -5,11 +5,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from wahwah.coherence import (coherence_experiments, echo, echo_model, fit_echo, fit_ramsey, one_over_e_time, ramsey,
-                              ramsey_model)
-from wahwah.decoherence import (Noise, NoiseModelError, ensemble, gaussian_tphi_us, nodes_needed, noise_from_table,
+from wahwah.analysis.coherence import echo_model, fit_echo, fit_ramsey, one_over_e_time, ramsey_model, run_coherence
+from wahwah.experiments.coherence import echo, ramsey
+from wahwah.physics.decoherence import (Noise, NoiseModelError, ensemble, gaussian_tphi_us, nodes_needed, noise_from_table,
                                 quadrature_error)
-from wahwah.engine import gate_superops, open_system
+from wahwah.physics.engine import gate_superops, open_system
 
 SETTINGS = {"points": 61, "ramsey_span": 3.0, "echo_span": 3.0, "fringes": 6}
 
@@ -44,7 +44,7 @@ def gates(system, pulses):
 
 @pytest.mark.parametrize("transmon", ["qa", "qb"])
 def test_simulated_t2_within_ten_percent_of_table_s2(system, gates, transmon):
-    _, res = coherence_experiments(system, transmon, gates[transmon]["pi/2"], gates[transmon]["pi"], SETTINGS)
+    _, res = run_coherence(system, transmon, gates[transmon]["pi/2"], gates[transmon]["pi"], SETTINGS)
     assert res["T2_ramsey_us"] == pytest.approx(res["T2_ramsey_table_us"], rel=0.10)
     assert res["T2_echo_us"] == pytest.approx(res["T2_echo_table_us"], rel=0.10)
     # tighter than the issue asks: the calibration is analytic, the residual is pulse duration
@@ -54,7 +54,7 @@ def test_simulated_t2_within_ten_percent_of_table_s2(system, gates, transmon):
 
 def test_qb_ramsey_is_gaussian_like(system, gates):
     """1/f character: Q_b's fitted Ramsey envelope has a Gaussian time shorter than its exponential one."""
-    _, res = coherence_experiments(system, "qb", gates["qb"]["pi/2"], gates["qb"]["pi"], SETTINGS)
+    _, res = run_coherence(system, "qb", gates["qb"]["pi/2"], gates["qb"]["pi"], SETTINGS)
     assert res["ramsey_Tg_us"] < res["ramsey_Te_us"]
     assert res["ramsey_Tg_us"] == pytest.approx(np.sqrt(2) / system.noise["qb"].sigma * 1e-3, rel=0.05)
 

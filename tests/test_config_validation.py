@@ -5,9 +5,9 @@ import copy
 import pytest
 import yaml
 
-from wahwah.configtools import ConfigError, deep_merge
-from wahwah.device import load_device
-from wahwah.runconfig import validate_run_config
+from wahwah.config.configtools import ConfigError, deep_merge
+from wahwah.physics.device import load_device
+from wahwah.config.runconfig import validate_run_config
 
 from conftest import DEVICE_FILE, ROOT
 

@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from wahwah.coherence import coherence_experiments
-from wahwah.decoherence import NoiseModelError, correlated_noise_from_table, noise_from_table, telegraph_ensemble
-from wahwah.engine import gate_superops, open_system
-from wahwah.idling import f1_f2, transfer_matrix
+from wahwah.analysis.coherence import run_coherence
+from wahwah.physics.decoherence import NoiseModelError, correlated_noise_from_table, noise_from_table, telegraph_ensemble
+from wahwah.physics.engine import gate_superops, open_system
+from wahwah.analysis.qpt import f1_f2, transfer_matrix
 
 TAU_US = 1.0
 
@@ -51,7 +51,7 @@ def test_joint_idle_equals_full_generator(corr, rng):
 
 def test_correlated_model_reproduces_table_s2_and_dephases_less_per_short_step(device, system, corr, qb_calibrated):
     half, full = (gate_superops(corr, *qb_calibrated[t]) for t in ("pi/2", "pi"))
-    _, res = coherence_experiments(corr, "qb", half, full, {"points": 61, "ramsey_span": 3.0, "echo_span": 3.0,
+    _, res = run_coherence(corr, "qb", half, full, {"points": 61, "ramsey_span": 3.0, "echo_span": 3.0,
                                                              "fringes": 6})
     assert res["T2_ramsey_us"] == pytest.approx(0.64, rel=0.10)
     assert res["T2_echo_us"] == pytest.approx(1.40, rel=0.10)
@@ -64,7 +64,7 @@ def test_correlated_model_reproduces_table_s2_and_dephases_less_per_short_step(d
 
 
 def test_correlated_idling_is_close_to_the_supplement_model(corr):
-    from wahwah.idling import idle_fidelities
+    from wahwah.analysis.idling import idle_fidelities
 
     frame = idle_fidelities(corr, "qb", np.linspace(0, 4, 21))
     f2 = frame[frame.quantity == "F2"]

@@ -7,9 +7,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from wahwah.configtools import ConfigError
-from wahwah.runconfig import validate_run_config
-from wahwah.scorecard_decoherence import decoherence_scorecard
+from wahwah.config.configtools import ConfigError
+from wahwah.config.runconfig import validate_run_config
+from wahwah.report.scorecard import decoherence_scorecard
 
 from conftest import ROOT
 

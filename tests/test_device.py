@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from wahwah.device import load_device
-from wahwah.model import driven_transmon
+from wahwah.physics.device import load_device
+from wahwah.physics.model import driven_transmon
 
 from conftest import DEVICE_FILE
 

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from wahwah.gates import CalibrationError, calibrate, gate_error, internal_leakage, rotation_angle, rx
-from wahwah.propagate import pulse_propagator
-from wahwah.pulses import Shape
+from wahwah.control.gates import CalibrationError, calibrate, gate_error, internal_leakage, rotation_angle, rx
+from wahwah.physics.propagate import pulse_propagator
+from wahwah.physics.pulses import Shape
 
 from conftest import DT_NS
 

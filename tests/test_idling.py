@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from wahwah.idling import f1_f2, idle_fidelities, transfer_matrix
+from wahwah.analysis.idling import idle_fidelities
+from wahwah.analysis.qpt import f1_f2, transfer_matrix
 
 
 def test_identity_channel_has_unit_fidelities():

@@ -7,16 +7,17 @@ import pytest
 import qutip
 import yaml
 
-from wahwah.configtools import ConfigError
-from wahwah.device import load_device
-from wahwah.gates import calibrate
-from wahwah.landscape import (MHZ_PER_RAD_NS, envelopes, evaluate, grid_axes, landscape, make_panel,
+from wahwah.config.configtools import ConfigError
+from wahwah.physics.device import load_device
+from wahwah.control.gates import calibrate
+from wahwah.control.landscape import (MHZ_PER_RAD_NS, envelopes, evaluate, grid_axes, landscape, make_panel,
                               propagators)
-from wahwah.optima import optimum_row
-from wahwah.propagate import chain, pulse_propagator, reference_propagator, step_propagators, with_phase
-from wahwah.pulses import THETAS
-from wahwah.runconfig import table_key, validate_run_config
-from wahwah.strobe import INITIAL_STATES, embed, train_propagators
+from wahwah.control.optima import optimum_row
+from wahwah.physics.propagate import chain, pulse_propagator, reference_propagator, step_propagators, with_phase
+from wahwah.physics.pulses import THETAS
+from wahwah.config.runconfig import table_key, validate_run_config
+from wahwah.control.landscape import INITIAL_STATES
+from wahwah.physics.propagate import embed, train_propagators
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())

@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import qutip
 
-from wahwah.model import driven_transmon, two_transmon_operators
-from wahwah.propagate import (chain, idle, pulse_propagator, reference_propagator, step_propagators,
+from wahwah.physics.model import driven_transmon, two_transmon_operators
+from wahwah.physics.propagate import (chain, idle, pulse_propagator, reference_propagator, step_propagators,
                               with_phase)
-from wahwah.pulses import Shape
+from wahwah.physics.pulses import Shape
 
 from conftest import DT_NS
 

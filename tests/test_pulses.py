@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from wahwah.pulses import Shape, area_amplitude, rotate, sampled_waveform
+from wahwah.physics.pulses import Shape, area_amplitude, rotate, sampled_waveform
 
 
 def test_gaussian_centred_truncated_sigma_tg_over_4():

@@ -3,10 +3,12 @@
 import numpy as np
 import pytest
 
-from wahwah.gates import calibrate
-from wahwah.model import driven_pair
-from wahwah.pulses import THETAS
-from wahwah.strobe import INITIAL_STATES, embed, population_traces, traces_frame, train_propagators
+from wahwah.control.gates import calibrate
+from wahwah.physics.model import driven_pair
+from wahwah.physics.pulses import THETAS
+from wahwah.control.landscape import INITIAL_STATES
+from wahwah.experiments.strobe import population_traces, traces_frame
+from wahwah.physics.propagate import embed, train_propagators
 
 from conftest import DT_NS, LEVELS, TABLE_S3_BIAS1_TG16
 
@@ -54,7 +56,7 @@ def test_no_drive_leaves_populations(pair, paper_gates):
 
 
 def test_final_state_matches_train_propagator(pair, paper_gates):
-    from wahwah.propagate import pulse_propagator
+    from wahwah.physics.propagate import pulse_propagator
     gate = paper_gates[("drag", "pi")]
     psi0 = embed(INITIAL_STATES["qb"], LEVELS)
     _, pops = population_traces(pair["qb"], gate.shape, gate.amplitude, PHASE["pi"], 4, 2.0, DT_NS, psi0)

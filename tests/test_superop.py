@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 import qutip
 
-from wahwah.decoherence import Noise, collapse_operators
-from wahwah.device import TWO_PI
-from wahwah.model import DrivenTransmon, driven_transmon, two_transmon_operators
-from wahwah.propagate import pulse_propagator
-from wahwah.superop import (frame_phases, idle_superop, open_transmon, pulse_superop, reference_superop,
+from wahwah.physics.decoherence import Noise, collapse_operators
+from wahwah.physics.device import TWO_PI
+from wahwah.physics.model import DrivenTransmon, driven_transmon, two_transmon_operators
+from wahwah.physics.propagate import pulse_propagator
+from wahwah.physics.superop import (frame_phases, idle_superop, open_transmon, pulse_superop, reference_superop,
                             shape_drive, to_own_frame, unvec, vec, with_phase)
 
 from conftest import DT_NS as DT, OPEN_LEVELS as LEVELS

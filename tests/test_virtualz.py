@@ -6,10 +6,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from wahwah.engine import GateSuperops, gate_superops
-from wahwah.pulses import MHZ_PER_RAD_NS
-from wahwah.superop import frame_phases
-from wahwah.virtualz import (AXES, VirtualZRun, echo_phases, fit_coupling, optimised_gates, phase_per_pulse,
+from wahwah.physics.engine import GateSuperops, gate_superops
+from wahwah.physics.pulses import MHZ_PER_RAD_NS
+from wahwah.physics.superop import frame_phases
+from wahwah.experiments.virtualz import (AXES, VirtualZRun, echo_phases, fit_coupling, optimised_gates, phase_per_pulse,
                              with_coupling)
 
 N_MAX = 4

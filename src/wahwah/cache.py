@@ -15,8 +15,8 @@ from typing import Callable
 
 import numpy as np
 
-from . import __version__
-from .io import _jsonable, read_arrays, write_arrays
+from wahwah import __version__
+from wahwah.io import _jsonable, read_arrays, write_arrays
 
 
 def source_digest(*modules) -> str:

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from . import __version__
+from wahwah import __version__
 
 
 @contextmanager

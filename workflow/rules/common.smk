@@ -8,10 +8,12 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
+LIBRARY = Path(workflow.basedir) / "src" / "wahwah"
 
 from snakemake.exceptions import WorkflowError
-from wahwah.configtools import ConfigError
-from wahwah.runconfig import validate_run_config
+from wahwah.config.configtools import ConfigError
+from wahwah.config.runconfig import validate_run_config
+from wahwah.sources import dependency_files
 
 
 
@@ -42,8 +44,13 @@ def pulses_for_bias(bias):
 
 
 def src(*modules):
-    """The library modules a rule depends on: code edits rerun exactly what they affect."""
-    return [f"src/wahwah/{m}.py" for m in ("__init__", "io") + modules]
+    """Library files the rule's code depends on: the named modules ('physics/engine') and,
+    transitively, everything they import, so code edits rerun exactly what they affect."""
+    try:
+        files = dependency_files(*modules, root=LIBRARY)
+    except FileNotFoundError as exc:
+        raise WorkflowError(f"src(): {exc}") from None
+    return [str(f.relative_to(Path.cwd())) if f.is_relative_to(Path.cwd()) else str(f) for f in files]
 
 
 localrules:

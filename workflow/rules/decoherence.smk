@@ -5,8 +5,7 @@ DEC = RUN["decoherence"]
 DEC_GATES = f"results/gates/bias{DEC['bias_point']}.csv"
 DEC_SUPEROPS = f"results/superops/bias{DEC['bias_point']}.csv"
 DEC_OPTIMA = DEC["virtual_z"]["optima_table"]
-ENGINE = ("configtools", "device", "model", "pulses", "propagate", "gates", "gateset", "decoherence",
-          "superop", "cache", "engine")
+ENGINE = ("physics/engine", "control/gateset")
 
 
 rule superops:
@@ -30,7 +29,7 @@ rule coherence:
     input:
         gates=DEC_GATES,
         superops=DEC_SUPEROPS,
-        code=src(*ENGINE, "coherence"),
+        code=src(*ENGINE, "analysis/coherence"),
     output:
         traces="results/decoherence/coherence.csv",
         t2="results/tables/t2.csv",
@@ -50,7 +49,7 @@ rule virtual_z:
         gates=DEC_GATES,
         superops=DEC_SUPEROPS,
         optima=[DEC_OPTIMA] if DEC_OPTIMA else [],
-        code=src(*ENGINE, "coherence", "virtualz"),
+        code=src(*ENGINE, "experiments/virtualz"),
     output:
         table="results/tables/virtual_z.csv",
         traces="results/decoherence/virtual_z_traces.csv",
@@ -70,7 +69,7 @@ rule virtual_z:
 
 rule idling:
     input:
-        code=src(*ENGINE, "idling"),
+        code=src(*ENGINE, "analysis/idling"),
     output:
         "results/decoherence/idling.csv",
     params:
@@ -115,7 +114,7 @@ rule scorecard_decoherence:
         t2="results/tables/t2.csv",
         table="results/tables/virtual_z.csv",
         coupling="results/decoherence/qb_drive_coupling.json",
-        code=src("scorecard", "scorecard_decoherence"),
+        code=src("report/scorecard"),
     output:
         "results/tables/scorecard/decoherence.csv",
     log:

@@ -5,7 +5,7 @@ rule fig1:
     input:
         device=f"results/device/bias{RUN['stroboscopic']['bias_point']}.json",
         gates=f"results/gates/bias{RUN['stroboscopic']['bias_point']}.csv",
-        code=src("pulses", "gateset", "figures/style", "figures/fig1"),
+        code=src("control/gateset", "figures/fig1"),
     output:
         pdf="results/figures/fig1.pdf",
         png="results/figures/fig1.png",
@@ -25,7 +25,7 @@ STROBE_FIGURES = {"fig2": "pi", "figS2": "pi2"}  # figure -> theta of its pulse 
 rule fig_strobe:
     input:
         data=lambda wc: f"results/strobe/{STROBE_FIGURES[wc.fig]}.csv",
-        code=src("figures/style", "figures/strobe"),
+        code=src("figures/strobe"),
     output:
         pdf="results/figures/{fig}.pdf",
         png="results/figures/{fig}.png",

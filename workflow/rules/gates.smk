@@ -4,7 +4,7 @@
 rule device_model:
     input:
         device=RUN["device"],
-        code=src("configtools", "device", "runconfig"),
+        code=src("config/runconfig", "report/device_summary"),
     output:
         "results/device/bias{bias}.json",
     params:
@@ -20,7 +20,7 @@ rule device_model:
 rule calibrate_gates:
     input:
         device="results/device/bias{bias}.json",
-        code=src("configtools", "device", "runconfig", "model", "pulses", "propagate", "gates", "gateset"),
+        code=src("control/gateset"),
     output:
         gates="results/gates/bias{bias}.csv",
         waveforms="results/waveforms/bias{bias}.csv",

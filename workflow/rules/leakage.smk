@@ -1,7 +1,7 @@
 # Fig. S3 leakage landscapes (one job per panel), the Wah-Wah optimiser, the optima table
 # beside Table S3, the speed-limit figure and the stage's scorecard rows.
 
-LANDSCAPE_CODE = src("device", "model", "pulses", "propagate", "gates", "strobe", "landscape")
+LANDSCAPE_CODE = src("control/landscape")
 PANELS = [(b, f"{float(tg):g}", th) for b in BIAS_POINTS for tg in RUN["gate_times_ns"] for th in THETA_FILES]
 PANEL_NAMES = [f"bias{b}_tg{tg}_{th}" for b, tg, th in PANELS]
 FIGS3_MAIN = (1, 16.0)  # the paper's panels (b) and (d): bias point 1, t_g = 16 ns
@@ -35,7 +35,7 @@ rule landscape:
 rule landscape_optimum:
     input:
         landscape="results/landscape/bias{bias}_tg{tg}_{theta}.npz",
-        code=LANDSCAPE_CODE + src("optima", "runconfig"),
+        code=src("control/optima", "config/runconfig"),
     output:
         "results/landscape/optimum_bias{bias}_tg{tg}_{theta}.csv",
     params:
@@ -66,7 +66,7 @@ rule figS3:
     input:
         landscapes=expand("results/landscape/{panel}.npz", panel=PANEL_NAMES),
         optima="results/tables/wahwah_optima.csv",
-        code=src("figures/style", "figures/landscape"),
+        code=src("figures/landscape"),
     output:
         csv="results/figures/figS3.csv",
         pdf=expand("results/figures/{name}.pdf", name=FIGS3_NAMES),
@@ -84,7 +84,7 @@ rule speed_limit:
     input:
         optima="results/tables/wahwah_optima.csv",
         devices=expand("results/device/bias{bias}.json", bias=BIAS_POINTS),
-        code=src("figures/style", "figures/landscape"),
+        code=src("figures/landscape"),
     output:
         pdf="results/figures/speed_limit.pdf",
         png="results/figures/speed_limit.png",
@@ -98,7 +98,7 @@ rule speed_limit:
 rule scorecard_landscape:
     input:
         optima="results/tables/wahwah_optima.csv",
-        code=src("scorecard"),
+        code=src("report/scorecard"),
     output:
         "results/tables/scorecard/landscape.csv",
     log:

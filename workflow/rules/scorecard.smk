@@ -6,7 +6,7 @@ rule scorecard_foundation:
         devices=expand("results/device/bias{bias}.json", bias=BIAS_POINTS),
         gates="results/tables/gates.csv",
         strobe=expand("results/strobe/{theta}.csv", theta=["pi", "pi2"]),
-        code=src("scorecard"),
+        code=src("report/scorecard"),
     output:
         "results/tables/scorecard/foundation.csv",
     log:

@@ -4,7 +4,7 @@
 rule stroboscopic:
     input:
         gates=f"results/gates/bias{RUN['stroboscopic']['bias_point']}.csv",
-        code=src("device", "model", "pulses", "propagate", "gateset", "strobe"),
+        code=src("control/gateset", "experiments/strobe"),
     output:
         "results/strobe/{theta}.csv",
     params:

@@ -1,1 +1,1 @@
-../../src/wahwah/schemas/config.schema.yaml
+../../src/wahwah/config/schemas/config.schema.yaml

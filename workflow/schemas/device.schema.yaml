@@ -1,1 +1,1 @@
-../../src/wahwah/schemas/device.schema.yaml
+../../src/wahwah/config/schemas/device.schema.yaml

@@ -1,8 +1,8 @@
 """Calibrate every gate of one bias point; write the gates table and sampled waveforms."""
 
 from common import logger
-from wahwah.device import load_device
-from wahwah.gateset import calibrate_bias_point
+from wahwah.physics.device import load_device
+from wahwah.control.gateset import calibrate_bias_point
 from wahwah.io import write_table
 
 log = logger(snakemake)

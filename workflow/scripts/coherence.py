@@ -3,10 +3,9 @@
 import pandas as pd
 
 from common import logger, open_system_of
-from wahwah.coherence import coherence_experiments
-from wahwah.device import TRANSMONS
-from wahwah.engine import row_superops
-from wahwah.gateset import select_gate
+from wahwah.analysis.coherence import run_coherence
+from wahwah.physics.device import TRANSMONS
+from wahwah.control.gateset import row_superops, select_gate
 from wahwah.io import write_table
 
 log = logger(snakemake)
@@ -19,7 +18,7 @@ for k in TRANSMONS:
     keys = dict(tg_ns=float(s["tg_ns"]), target=k, envelope="drag", parameters=s["coherence"]["pulse_parameters"])
     half = row_superops(system, select_gate(gates, theta="pi/2", **keys), s["cache_dir"])
     full = row_superops(system, select_gate(gates, theta="pi", **keys), s["cache_dir"])
-    frame, result = coherence_experiments(system, k, half, full, s["coherence"])
+    frame, result = run_coherence(system, k, half, full, s["coherence"])
     log.info("%s", result)
     traces.append(frame)
     results.append(result)

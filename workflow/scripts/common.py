@@ -20,8 +20,8 @@ def logger(snakemake) -> logging.Logger:
 
 def open_system_of(snakemake, bias_point=None):
     """The open system a decoherence-stage job simulates (at the stage's bias point by default)."""
-    from wahwah.device import load_device
-    from wahwah.engine import system_from_settings
+    from wahwah.physics.device import load_device
+    from wahwah.physics.engine import system_from_settings
 
     p = snakemake.params
     bias = p.settings["bias_point"] if bias_point is None else bias_point

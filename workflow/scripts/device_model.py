@@ -1,8 +1,8 @@
 """Resolve the device at one bias point and write its model parameters (JSON)."""
 
 from common import logger
-from wahwah.device import load_device
-from wahwah.devicereport import device_summary
+from wahwah.physics.device import load_device
+from wahwah.report.device_summary import device_summary
 from wahwah.io import write_json
 
 log = logger(snakemake)

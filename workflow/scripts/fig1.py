@@ -7,7 +7,7 @@ import pandas as pd
 from common import logger
 from wahwah.figures.fig1 import envelope_table, level_table, plot
 from wahwah.figures.style import save
-from wahwah.gateset import gate_from_row, select_gate
+from wahwah.control.gateset import gate_from_row, select_gate
 from wahwah.io import write_table
 
 log = logger(snakemake)

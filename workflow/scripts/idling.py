@@ -3,7 +3,7 @@
 import numpy as np
 
 from common import logger, open_system_of
-from wahwah.idling import idle_fidelities
+from wahwah.analysis.idling import idle_fidelities
 from wahwah.io import write_table
 
 log = logger(snakemake)

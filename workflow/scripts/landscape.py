@@ -3,9 +3,9 @@
 import time
 
 from common import logger
-from wahwah.device import load_device
+from wahwah.physics.device import load_device
 from wahwah.io import write_arrays
-from wahwah.landscape import grid_axes, landscape, make_panel
+from wahwah.control.landscape import grid_axes, landscape, make_panel
 
 log = logger(snakemake)
 p, wc = snakemake.params, snakemake.wildcards

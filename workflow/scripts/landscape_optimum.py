@@ -3,11 +3,11 @@
 import pandas as pd
 
 from common import logger
-from wahwah.device import load_device
+from wahwah.physics.device import load_device
 from wahwah.io import read_arrays, write_table
-from wahwah.landscape import make_panel
-from wahwah.optima import optimum_row
-from wahwah.runconfig import table_key
+from wahwah.control.landscape import make_panel
+from wahwah.control.optima import optimum_row
+from wahwah.config.runconfig import table_key
 
 log = logger(snakemake)
 p, wc = snakemake.params, snakemake.wildcards

@@ -6,7 +6,7 @@ import pandas as pd
 
 from common import logger
 from wahwah.io import write_table
-from wahwah.scorecard_decoherence import decoherence_scorecard
+from wahwah.report.scorecard import decoherence_scorecard
 
 log = logger(snakemake)
 i = snakemake.input

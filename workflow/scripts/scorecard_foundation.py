@@ -6,7 +6,7 @@ import pandas as pd
 
 from common import logger
 from wahwah.io import write_table
-from wahwah.scorecard import foundation_scorecard
+from wahwah.report.scorecard import foundation_scorecard
 
 log = logger(snakemake)
 summaries = [json.loads(open(f).read()) for f in snakemake.input.devices]

@@ -4,7 +4,7 @@ import pandas as pd
 
 from common import logger
 from wahwah.io import write_table
-from wahwah.scorecard import landscape_rows
+from wahwah.report.scorecard import landscape_rows
 
 log = logger(snakemake)
 card = landscape_rows(pd.read_csv(snakemake.input.optima))

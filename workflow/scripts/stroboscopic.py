@@ -4,11 +4,11 @@ import numpy as np
 import pandas as pd
 
 from common import logger
-from wahwah.device import load_device
-from wahwah.gateset import gate_from_row, select_gate
+from wahwah.physics.device import load_device
+from wahwah.control.gateset import gate_from_row, select_gate
 from wahwah.io import write_table
-from wahwah.model import driven_pair
-from wahwah.strobe import traces_frame
+from wahwah.physics.model import driven_pair
+from wahwah.experiments.strobe import traces_frame
 
 log = logger(snakemake)
 p = snakemake.params

@@ -5,8 +5,8 @@ import time
 import pandas as pd
 
 from common import logger, open_system_of
-from wahwah.device import TRANSMONS
-from wahwah.engine import row_superops
+from wahwah.physics.device import TRANSMONS
+from wahwah.control.gateset import row_superops
 from wahwah.io import write_table
 
 log = logger(snakemake)

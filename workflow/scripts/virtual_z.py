@@ -4,7 +4,7 @@ import pandas as pd
 
 from common import logger, open_system_of
 from wahwah.io import write_json, write_table
-from wahwah.virtualz import VirtualZRun, optimised_gates
+from wahwah.experiments.virtualz import VirtualZRun, optimised_gates
 
 log = logger(snakemake)
 p = snakemake.params

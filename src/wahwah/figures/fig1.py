@@ -6,8 +6,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..pulses import MHZ_PER_RAD_NS, Shape
-from .style import COLORS, QUADRATURE_COLORS
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape
+from wahwah.figures.style import COLORS, QUADRATURE_COLORS
 
 
 def envelope_table(gates: dict[str, tuple[Shape, float]], n_points: int = 401) -> pd.DataFrame:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from .style import COLORS, ENVELOPE_STYLE
+from wahwah.figures.style import COLORS, ENVELOPE_STYLE
 
 PANELS = [("qa", None, r"$Q_a$, DRAG (dashed) and Wah-Wah (solid)"),
           ("qb", "drag", r"$Q_b$ under $Q_a$ DRAG"), ("qb", "wahwah", r"$Q_b$ under $Q_a$ Wah-Wah")]

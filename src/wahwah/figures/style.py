@@ -9,7 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from ..io import atomic_path  # noqa: E402
+from wahwah.io import atomic_path  # noqa: E402
 
 COLORS = {"0": "#1f77b4", "1": "#d62728", "2": "#2ca02c", "3": "#9467bd"}
 ENVELOPE_STYLE = {"drag": {"ls": "--", "label": "DRAG"}, "wahwah": {"ls": "-", "label": "Wah-Wah"}}

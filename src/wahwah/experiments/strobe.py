@@ -10,35 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .model import DrivenTransmon
-from .propagate import cumulative, idle, n_steps, step_propagators, with_phase
-from .pulses import Shape
-
-INITIAL_STATES = {
-    "qa": np.array([1.0, 0.0]),
-    "qb": np.array([1.0, 1.0j]) / np.sqrt(2.0),
-}
-
-
-def embed(state: np.ndarray, levels: int) -> np.ndarray:
-    """A qubit (or shorter) state vector padded with zeros to ``levels``."""
-    out = np.zeros(levels, dtype=complex)
-    out[: len(state)] = state
-    return out
-
-
-def train_propagators(u_pulse: np.ndarray, op: DrivenTransmon, phase_step_rad, n_pulses: int,
-                      buffer_ns: float) -> np.ndarray:
-    """Propagator of n pulses with phases phi, 2 phi, ..., each followed by t_b.
-
-    ``phase_step_rad`` may be an array: the result is then a stack (..., d, d).
-    """
-    phis = np.asarray(phase_step_rad, dtype=float)
-    wait = idle(op, buffer_ns)
-    total = np.broadcast_to(np.eye(op.levels, dtype=complex), phis.shape + wait.shape).copy()
-    for j in range(1, n_pulses + 1):
-        total = wait @ with_phase(u_pulse, j * phis) @ total
-    return total
+from wahwah.control.landscape import INITIAL_STATES
+from wahwah.physics.model import DrivenTransmon
+from wahwah.physics.propagate import cumulative, embed, idle, n_steps, step_propagators, with_phase
+from wahwah.physics.pulses import Shape
 
 
 def population_traces(op: DrivenTransmon, shape: Shape, amplitude: float, phase_step_rad: float,

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import qutip
 
-from .device import TRANSMONS, Device
+from wahwah.physics.device import TRANSMONS, Device
 
 
 @dataclass(frozen=True)

@@ -18,10 +18,10 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from .coherence import ground
-from .engine import GateSuperops, OpenSystem, Register, gate_superops, row_superops
-from .gateset import select_gate
-from .pulses import MHZ_PER_RAD_NS, Shape
+from wahwah.experiments.coherence import ground
+from wahwah.physics.engine import GateSuperops, OpenSystem, Register, gate_superops
+from wahwah.control.gateset import row_superops, select_gate
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape
 
 AXES = {"x": 0.0, "y": np.pi / 2}
 

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .gates import CalibrationError, calibrate
-from .landscape import MHZ_PER_RAD_NS, Panel, calibrated_point, envelopes, leakage, optimise
+from wahwah.control.gates import CalibrationError, calibrate
+from wahwah.control.landscape import MHZ_PER_RAD_NS, Panel, calibrated_point, envelopes, leakage, optimise
 
 NAN = float("nan")
 

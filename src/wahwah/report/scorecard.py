@@ -1,4 +1,4 @@
-"""Scorecard rows of the foundation stage: device numbers, Figs. 2/S2 and Table S3 betas.
+"""Scorecard rows of every stage: device numbers, Figs. 2/S2, Table S3 betas, landscapes, decoherence.
 
 Each row: quantity, paper_value, simulated_value, unit, source (the contract columns).
 """
@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .io import scorecard_rows
+from wahwah.io import scorecard_rows
 
 
 def row(quantity: str, paper, simulated, unit: str, source: str) -> dict:
@@ -115,3 +115,27 @@ def landscape_rows(optima: pd.DataFrame) -> pd.DataFrame:
                             "Fig. S3; Supplement, Simulation"))
     return scorecard_rows(rows) if rows else pd.DataFrame(columns=["quantity", "paper_value", "simulated_value",
                                                                     "unit", "source"])
+
+
+# Decoherence stage: Table S2 T2s and the virtual-Z phases.
+NAMES = {"qa": "Qa", "qb": "Qb"}
+PULSES = {("qb", "qa", "wahwah"): "Qb phase per Qa Wah-Wah", ("qa", "qb", "drag"): "Qa phase per Qb DRAG"}
+
+
+def decoherence_scorecard(t2: pd.DataFrame, vz: pd.DataFrame, coupling: dict) -> pd.DataFrame:
+    """T2 Ramsey/echo of each transmon; |phase| per pulse (paper quotes magnitudes)."""
+    rows = []
+    for _, r in t2.iterrows():
+        for exp, label in (("ramsey", "Ramsey"), ("echo", "echo")):
+            rows.append(row(f"T2 {label} {NAMES[r.transmon]}", r[f"T2_{exp}_table_us"], r[f"T2_{exp}_us"],
+                            "us", "Table S2"))
+    for _, r in vz.iterrows():
+        name = PULSES.get((r.spectator, r.driven, r.envelope))
+        if name is None or np.isnan(r.paper_deg_per_pulse):
+            continue
+        suffix = "" if r.parameters == "paper" else f" ({r.parameters} parameters)"
+        rows.append(row(f"{name} {r.theta} pulse{suffix}", r.paper_deg_per_pulse, abs(r.phase_deg_per_pulse),
+                        "deg", "main text, virtual z calibration"))
+    rows.append(row("omega01b-drive coupling lambda1 to Qa reproducing 9.3 deg per pi (fitted)", np.nan,
+                    coupling["fitted"], "1", "main text (fit); Table S-couplings gives no value"))
+    return scorecard_rows(rows)

@@ -13,11 +13,12 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .device import Device
-from .gates import CalibratedGate, calibrate
-from .model import driven_transmon
-from .pulses import MHZ_PER_RAD_NS, THETAS, Shape, sampled_waveform
-from .runconfig import table_key
+from wahwah.physics.device import Device
+from wahwah.control.gates import CalibratedGate, calibrate
+from wahwah.physics.engine import GateSuperops, OpenSystem, gate_superops
+from wahwah.physics.model import driven_transmon
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, sampled_waveform
+from wahwah.config.runconfig import table_key
 
 
 
@@ -124,3 +125,9 @@ def select_gate(table: pd.DataFrame, **keys) -> pd.Series:
     if len(rows) != 1:
         raise KeyError(f"{len(rows)} gates match {keys}")
     return rows.iloc[0]
+
+
+def row_superops(system: OpenSystem, row, cache_dir=None) -> GateSuperops:
+    """Superoperators of a row of the gates table (its carrier is its target's f01)."""
+    shape, amplitude = gate_from_row(row)
+    return gate_superops(system, shape, amplitude, str(row["target"]), cache_dir)

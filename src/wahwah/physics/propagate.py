@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 import qutip
 
-from .model import DrivenTransmon
-from .pulses import Shape, rotate
+from wahwah.physics.model import DrivenTransmon
+from wahwah.physics.pulses import Shape, rotate
 
 _C = np.sqrt(3.0) / 6.0
 _NODES = (0.5 - _C, 0.5 + _C)
@@ -162,3 +162,24 @@ def pulse_propagators(op: DrivenTransmon, omega_i: np.ndarray, omega_q: np.ndarr
     second = expm_soa(-1j * h * (_A1 * hams[0] + _A2 * hams[1]))
     steps = np.moveaxis(_mm(second, first), (0, 1), (-2, -1))  # (B, n, d, d)
     return chain(np.moveaxis(steps, 1, 0))
+
+
+def embed(state: np.ndarray, levels: int) -> np.ndarray:
+    """A qubit (or shorter) state vector padded with zeros to ``levels``."""
+    out = np.zeros(levels, dtype=complex)
+    out[: len(state)] = state
+    return out
+
+
+def train_propagators(u_pulse: np.ndarray, op: DrivenTransmon, phase_step_rad, n_pulses: int,
+                      buffer_ns: float) -> np.ndarray:
+    """Propagator of n pulses with phases phi, 2 phi, ..., each followed by t_b.
+
+    ``phase_step_rad`` may be an array: the result is then a stack (..., d, d).
+    """
+    phis = np.asarray(phase_step_rad, dtype=float)
+    wait = idle(op, buffer_ns)
+    total = np.broadcast_to(np.eye(op.levels, dtype=complex), phis.shape + wait.shape).copy()
+    for j in range(1, n_pulses + 1):
+        total = wait @ with_phase(u_pulse, j * phis) @ total
+    return total

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from collections import Counter
 
-from .configtools import ConfigError, file_setting, key_path, validate
-from .device import load_device_file
+from wahwah.config.configtools import ConfigError, file_setting, key_path, validate
+from wahwah.config.devicefile import load_device_file
 
 
 def table_key(row: dict) -> tuple:

@@ -26,7 +26,7 @@ from math import comb
 import numpy as np
 import qutip
 
-from .device import Transmon
+from wahwah.physics.device import Transmon
 
 NS_PER_US = 1e3
 

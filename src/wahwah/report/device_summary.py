@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from .device import TRANSMONS, Device
-from .pulses import MHZ_PER_RAD_NS
+from wahwah.physics.device import TRANSMONS, Device
+from wahwah.physics.pulses import MHZ_PER_RAD_NS
 
 
 def device_summary(device: Device, levels: int) -> dict:

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize, minimize_scalar
 
-from .model import DrivenTransmon
-from .propagate import pulse_propagator
-from .pulses import Shape, area_amplitude
+from wahwah.physics.model import DrivenTransmon
+from wahwah.physics.propagate import pulse_propagator
+from wahwah.physics.pulses import Shape, area_amplitude
 
 
 ANGLE_TOLERANCE = 0.1  # relative: a calibrated gate may miss theta by at most 10 %

@@ -1,14 +1,8 @@
-"""Simulated Ramsey and Hahn-echo experiments and their fits (Table S2).
+"""Fits of the simulated Ramsey and Hahn-echo signals (Table S2).
 
-Ramsey: pi/2 - tau - pi/2 with the second pulse's phase advanced by 2 pi f_art tau (an
-artificial detuning, as a virtual frame), echo: pi/2 - tau/2 - pi - tau/2 - pi/2; the
-pulses are the transmon's own calibrated DRAG pulses. The signal is the difference of
-P1 for final phases phi and phi + pi (a population offset from T1 drops out), tau the
-total free time in ns.
-
-Fits (``ramsey_model``, ``echo_model``): the Ramsey fringe envelope
+``ramsey_model``: the Ramsey fringe envelope
 exp(-tau/T_e - tau^2/T_g^2), the form of the supplement's F2 with a free exponential part, and
-T2^Ramsey its 1/e time; the echo A exp(-(tau/T2)^n) (n = 1 for white noise, n > 1 where
+T2^Ramsey its 1/e time. ``echo_model``: the echo A exp(-(tau/T2)^n) (n = 1 for white noise, n > 1 where
 correlated noise is partly refocused; the signal has no offset by construction), T2^echo
 its 1/e time T2.
 """
@@ -19,36 +13,8 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import curve_fit
 
-from .engine import GateSuperops, OpenSystem, Register
-
-
-def ground(levels: int) -> np.ndarray:
-    s = np.zeros(levels, dtype=complex)
-    s[0] = 1.0
-    return s
-
-
-def _p1_pair(system: OpenSystem, transmon: str, build, final: GateSuperops, phase: float) -> float:
-    """P1(phase) - P1(phase + pi) after ``build(register)`` and the final pi/2."""
-    out = []
-    for extra in (0.0, np.pi):
-        reg = build(Register(system, {transmon: ground(system.levels)}))
-        out.append(np.real(reg.pulse(final, phase + extra).rho(transmon)[1, 1]))
-    return out[0] - out[1]
-
-
-def ramsey(system: OpenSystem, transmon: str, half: GateSuperops, taus_ns: np.ndarray,
-           f_art_MHz: float) -> np.ndarray:
-    """Ramsey fringe signal at each free time (ns)."""
-    return np.array([_p1_pair(system, transmon, lambda r, t=t: r.pulse(half).idle(t), half,
-                              2 * np.pi * f_art_MHz * 1e-3 * t) for t in taus_ns])
-
-
-def echo(system: OpenSystem, transmon: str, half: GateSuperops, full: GateSuperops,
-         taus_ns: np.ndarray) -> np.ndarray:
-    """Hahn-echo signal at each total free time (ns); the pi pulse about x."""
-    return np.array([_p1_pair(system, transmon, lambda r, t=t: r.pulse(half).idle(t / 2).pulse(full).idle(t / 2),
-                              half, 0.0) for t in taus_ns])
+from wahwah.experiments.coherence import coherence_signals
+from wahwah.physics.device import Transmon
 
 
 def ramsey_model(t, amp, rate_e, rate_g, f, phi, c):
@@ -88,22 +54,12 @@ def fit_echo(t: np.ndarray, s: np.ndarray, t2_guess_ns: float) -> dict:
     return {"amp": amp, "T2_ns": t2, "n": n}
 
 
-def coherence_experiments(system: OpenSystem, transmon: str, half: GateSuperops, full: GateSuperops,
-                          settings: dict) -> tuple[pd.DataFrame, dict]:
-    """Ramsey and echo of one transmon: tidy traces (with fits) and the fitted T2s (us).
-
-    ``settings``: points, ramsey_span (window / T2Ramsey of the table), echo_span,
-    fringes (artificial-detuning periods across the Ramsey window).
-    """
-    tr = system.device.transmons[transmon]
-    t2r, t2e = 1e3 * tr.T2_ramsey_us, 1e3 * tr.T2_echo_us
-    t_r = np.linspace(0.0, settings["ramsey_span"] * t2r, settings["points"])
-    f_art = settings["fringes"] / t_r[-1] * 1e3  # MHz
-    t_e = np.linspace(0.0, settings["echo_span"] * t2e, settings["points"])
-    s_r = ramsey(system, transmon, half, t_r, f_art)
-    s_e = echo(system, transmon, half, full, t_e)
-    fr = fit_ramsey(t_r, s_r, f_art * 1e-3, t2r)
-    fe = fit_echo(t_e, s_e, t2e)
+def analyse_coherence(tr: Transmon, signals: dict) -> tuple[pd.DataFrame, dict]:
+    """Tidy traces (with fits) and the fitted T2s (us) of ``coherence_signals`` of transmon ``tr``."""
+    transmon, f_art = signals["transmon"], signals["f_art_MHz"]
+    t_r, s_r, t_e, s_e = (signals[k] for k in ("t_ramsey_ns", "ramsey", "t_echo_ns", "echo"))
+    fr = fit_ramsey(t_r, s_r, f_art * 1e-3, 1e3 * tr.T2_ramsey_us)
+    fe = fit_echo(t_e, s_e, 1e3 * tr.T2_echo_us)
     frames = [pd.DataFrame({"transmon": transmon, "experiment": "ramsey", "tau_us": t_r * 1e-3, "signal": s_r,
                             "fit": ramsey_model(t_r, *[fr[k] for k in ("amp", "rate_e", "rate_g", "f_GHz", "phi", "c")]),
                             "envelope": fr["amp"] * np.exp(-fr["rate_e"] * t_r - fr["rate_g"] * t_r**2)}),
@@ -114,3 +70,9 @@ def coherence_experiments(system: OpenSystem, transmon: str, half: GateSuperops,
               "ramsey_Te_us": fr["Te_ns"] * 1e-3, "ramsey_Tg_us": fr["Tg_ns"] * 1e-3, "echo_exponent": fe["n"],
               "f_art_MHz": f_art, "T2_ramsey_table_us": tr.T2_ramsey_us, "T2_echo_table_us": tr.T2_echo_us}
     return pd.concat(frames, ignore_index=True), result
+
+
+def run_coherence(system, transmon: str, half, full, settings: dict) -> tuple[pd.DataFrame, dict]:
+    """Simulate Ramsey and echo of ``transmon`` (``coherence_signals``) and fit them."""
+    signals = coherence_signals(system, transmon, half, full, settings)
+    return analyse_coherence(system.device.transmons[transmon], signals)

@@ -42,7 +42,7 @@ def load_yaml(path: str | Path, what: str = "file") -> dict:
 
 def load_schema(name: str) -> dict:
     """The packaged JSON schema ``name`` (``config`` or ``device``)."""
-    text = resources.files("wahwah.schemas").joinpath(f"{name}.schema.yaml").read_text()
+    text = resources.files("wahwah.config.schemas").joinpath(f"{name}.schema.yaml").read_text()
     return yaml.safe_load(text)
 
 

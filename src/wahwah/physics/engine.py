@@ -20,15 +20,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import expm
 
-from . import decoherence, model, propagate, pulses, superop
-from .cache import cached_arrays, source_digest
-from .decoherence import (Noise, correlated_noise_from_table, ensemble, noise_from_table, nodes_needed,
+from wahwah.physics import decoherence, model, propagate, pulses, superop
+from wahwah.cache import cached_arrays, source_digest
+from wahwah.physics.decoherence import (Noise, correlated_noise_from_table, ensemble, noise_from_table, nodes_needed,
                           telegraph_ensemble)
-from .device import TRANSMONS, TWO_PI, Device
-from .gateset import gate_from_row
-from .model import driven_transmon
-from .pulses import Shape
-from .superop import idle_superop, open_transmon, pulse_superop, to_own_frame, vec, unvec, with_phase
+from wahwah.physics.device import TRANSMONS, TWO_PI, Device
+from wahwah.physics.model import driven_transmon
+from wahwah.physics.pulses import Shape
+from wahwah.physics.superop import idle_superop, open_transmon, pulse_superop, to_own_frame, vec, unvec, with_phase
 
 
 @dataclass
@@ -248,12 +247,6 @@ class Register:
     def rho(self, transmon: str) -> np.ndarray:
         """Ensemble-averaged density matrix (d, d) of ``transmon`` in its qubit frame."""
         return unvec(self.system.weights[transmon] @ self.v[transmon])
-
-
-def row_superops(system: OpenSystem, row, cache_dir=None) -> GateSuperops:
-    """Superoperators of a row of the gates table (its carrier is its target's f01)."""
-    shape, amplitude = gate_from_row(row)
-    return gate_superops(system, shape, amplitude, str(row["target"]), cache_dir)
 
 
 def system_from_settings(device: Device, numerics: dict, settings: dict) -> OpenSystem:

@@ -18,12 +18,18 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from .device import Device
-from .gates import ANGLE_TOLERANCE, calibrate, calibrate_batch, internal_leakages, rotation_angles
-from .model import DrivenTransmon, driven_transmon
-from .propagate import node_times, pulse_propagators
-from .pulses import MHZ_PER_RAD_NS, THETAS, Shape, has_area
-from .strobe import INITIAL_STATES, embed, train_propagators
+from wahwah.physics.device import Device
+from wahwah.control.gates import ANGLE_TOLERANCE, calibrate, calibrate_batch, internal_leakages, rotation_angles
+from wahwah.physics.model import DrivenTransmon, driven_transmon
+from wahwah.physics.propagate import embed, node_times, pulse_propagators, train_propagators
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, has_area
+
+
+# Leakage probe (Figs. 2, S2, S3): Q_a in |0>, Q_b in (|0> + i|1>)/sqrt2, so P1b = 0.5.
+INITIAL_STATES = {
+    "qa": np.array([1.0, 0.0]),
+    "qb": np.array([1.0, 1.0j]) / np.sqrt(2.0),
+}
 
 
 @dataclass(frozen=True)

@@ -17,10 +17,10 @@ import numpy as np
 import qutip
 from scipy.linalg import expm
 
-from .decoherence import Noise, collapse_operators
-from .model import DrivenTransmon, number_operator
-from .propagate import _A1, _A2, _NODES, chain, n_steps
-from .pulses import Shape, rotate
+from wahwah.physics.decoherence import Noise, collapse_operators
+from wahwah.physics.model import DrivenTransmon, number_operator
+from wahwah.physics.propagate import _A1, _A2, _NODES, chain, n_steps
+from wahwah.physics.pulses import Shape, rotate
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,1 @@
+"""Run configuration and device files: load, merge, validate (schemas). Imports nothing else of wahwah."""
