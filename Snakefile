@@ -13,6 +13,9 @@ include: "workflow/rules/strobe.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/decoherence.smk"
 include: "workflow/rules/leakage.smk"
+include: "workflow/rules/rb.smk"
+include: "workflow/rules/readout.smk"
+include: "workflow/rules/qpt.smk"
 include: "workflow/rules/scorecard.smk"
 
 

@@ -66,7 +66,8 @@ decoherence:                    # open-system engine, Table S2 coherence, virtua
   t_max_us: 4.0                 # longest sequence: sets the quasi-static quadrature nodes
   quadrature_tol: 1.0e-4        # tolerated error of the quasi-static dephasing factor up to t_max_us
   cache_dir: results/superops/cache   # hash-keyed superoperator cache
-  correlation_time_us: {qa: null, qb: 1.0}    # low-frequency noise: null = quasi-static, or tau_c (us)
+  correlation_time_us: {qa: null, qb: fitted}  # low-frequency noise: null = quasi-static, tau_c (us), or
+                                              # fitted: to rb.noise_fit.target_eps (config/README.md)
   telegraph_states: 25          # members of the telegraph ensemble when a correlation time is set
   coherence:
     pulse_parameters: calibrated  # Ramsey/echo pulses: A and beta calibrated (see README)
@@ -101,3 +102,42 @@ landscape:                      # Fig. S3 leakage landscapes and the Wah-Wah opt
   max_iterations: 40            # Newton iterations per point
   optimiser_starts: 3           # deepest grid valleys refined by Nelder-Mead
   optimiser_max_evals: 200      # objective evaluations per start
+rb:                             # randomized benchmarking, Figs. 3 and S4 (config/README.md, "RB")
+  bias_point: 1
+  gate_times_ns: [16, 20, 24]
+  span_us: 4.0                  # every sequence spans 4 us: N_max = floor((span/(t_g+t_b) - 1)/2)
+  trains: 5                     # pseudo-random pi/2 trains per transmon
+  randomisations: 8             # Pauli randomisations per train (5 x 8 = 40 sequences)
+  seed: 2014                    # every draw (trains, Paulis, recoveries, bootstrap) follows from it
+  pauli_sets: [experiment, corrected]   # the first is what the figures show
+  data_points: 30               # N values per decay, evenly spaced from 0 to N_max
+  drag_parameters: calibrated   # gates.csv rows of the DRAG pulses (A and beta calibrated)
+  wahwah_parameters: [paper, optimised]   # Table S3 (A calibrated) and the RB operating point
+  standard: {tb_min_ns: 2.0, tb_step_ns: 4.0, points: 12}
+  alternating: {tb_min_ns: null, tb_step_ns: 4.0, points: 8}   # null: t_g + 4 ns
+  virtual_z: true               # compensate the induced phases both ways (virtual-Z stage)
+  bootstrap_resamples: 200      # resamples of the sequences for 95 % intervals
+  extrapolation_points: 10      # linear EPS(t_s) fit over the first ten t_s
+  noise_fit:                    # decoherence.correlation_time_us.qb: fitted uses this measurement
+    correlation_times_us: [0.95, 1.0, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0]   # scanned, and quasi-static (figure rb_noise)
+    target_eps: 0.004           # Q_b minimal standard-RB EPS, t_s = 36 ns (Fig. 3b): consumed by the fit
+
+qpt:                            # process tomography of idling Q_b, Figs. 4 and S5 (config/README.md, "QPT")
+  gate_times_ns: [16, 20, 24]   # t_g of the Q_a RB pulses during the idle (each in rb.gate_times_ns)
+  t_idle_us: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
+  tb_ns: 2.0                    # buffer after each Q_a pulse (back-to-back RB pulses, as in the paper)
+  trains: 8                     # Q_a RB sequences: 8 seeds x 8 Pauli randomisations = 64
+  randomisations: 8
+  seed: 2015
+  shots_per_sequence: 500       # readout shots per setting and sequence (shot noise of the voltages)
+  bootstrap_resamples: 200      # resamples of the 64 sequences for the F_gate intervals
+  wahwah_parameters: [paper, optimised]
+  heatmap_t_idle_us: 1.0        # t_i of the transfer-matrix heat maps (figure qpt_ptm)
+
+readout:                        # dispersive readout, beta calibration, 1-2 pulses, tune-up (config/README.md, "Readout")
+  tg_ns: 16                     # t_g of the preparation and tune-up pulses (one of gate_times_ns); at rb.bias_point
+  shots: 10000                  # shots per setting: beta error ~0.6 % of the 0-1 separation, below the preparation errors
+  seed: 2014                    # seeds the shot noise of the calibration and the tune-up
+  buffer_ns: 2.0                # t_b after each pulse (preparations and tune-up pairs)
+  tuneup_fraction: 0.2          # the tune-up also runs with A_theta and beta mis-set by +- this
+  beta12_start_ns: 0.3          # start of the 1-2 DRAG calibration (A and beta calibrated)

@@ -54,6 +54,13 @@ CASES = [
      "user.yaml", "drives.qa.couplings.qa[0]", "must be > 0"),
     ("positive anharmonicity", {"device_overrides": {"transmons": {"qa": {"anharmonicity_MHz": 367.0}}}},
      "user.yaml", "transmons.qa.anharmonicity_MHz", "must be < 0"),
+    ("alternating buffer shorter than t_g + 4 ns", {"rb": {"alternating": {"tb_min_ns": 18.0}}},
+     "user.yaml", "rb.alternating.tb_min_ns", "allowed: >= t_g + 4 ns"),
+    ("RB gate time not calibrated", {"rb": {"gate_times_ns": [16, 18]}}, "user.yaml", "rb.gate_times_ns[1]",
+     "is not one of gate_times_ns"),
+    ("unknown Pauli set", {"rb": {"pauli_sets": ["clifford"]}}, "user.yaml", "rb.pauli_sets[0]", "allowed values"),
+    ("RB span beyond the noise ensemble", {"rb": {"span_us": 8.0}}, "user.yaml", "rb.span_us",
+     "must not exceed decoherence.t_max_us"),
     ("typo in device key", {"device_overrides": {"transmons": {"qa": {"f01_Ghz": 6.3}}}},
      "user.yaml", "transmons.qa.f01_Ghz", "allowed keys"),
 ]

@@ -9,7 +9,7 @@ import pytest
 from wahwah.sources import PACKAGE, dependency_files, imported_modules
 
 # Layer order; io, cache and sources sit at the top and import nothing of these.
-LAYERS = ["config", "physics", "control", "experiments", "analysis", "report", "figures"]
+LAYERS = ["config", "physics", "control", "experiments", "analysis", "report", "figures", "cli"]
 BASE = {"__init__", "io", "cache", "sources"}
 
 
@@ -33,6 +33,9 @@ def test_every_module_belongs_to_a_layer():
 @pytest.mark.parametrize("name,path", list(modules()), ids=lambda x: str(x))
 def test_no_module_imports_a_later_layer(name, path):
     rank = layer_of(name)
+    if name == "cli":  # the console command uses every layer but the figures
+        assert not any(m.startswith("wahwah.figures") for m in imported_modules(path))
+        return
     for imported in imported_modules(path):
         assert layer_of(imported) <= rank, f"{name} (layer {LAYERS[rank] if rank >= 0 else 'base'}) imports {imported}"
 

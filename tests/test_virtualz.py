@@ -9,7 +9,8 @@ import pytest
 from wahwah.physics.engine import GateSuperops, gate_superops
 from wahwah.physics.pulses import MHZ_PER_RAD_NS
 from wahwah.physics.superop import frame_phases
-from wahwah.experiments.virtualz import (AXES, VirtualZRun, echo_phases, fit_coupling, optimised_gates, phase_per_pulse,
+from wahwah.control.gateset import optimised_gates
+from wahwah.experiments.virtualz import (AXES, VirtualZRun, echo_phases, fit_coupling, phase_per_pulse,
                              with_coupling)
 
 N_MAX = 4

@@ -11,3 +11,25 @@ landscape:                      # coarse Fig. S3 grid: 9 x 9 points, 50 phases
   n_phases: 50
   optimiser_starts: 1
   optimiser_max_evals: 40
+rb:                             # reduced RB: 8 sequences, 3 + 2 step times, short sequences
+  gate_times_ns: [16]
+  span_us: 1.5
+  trains: 2
+  randomisations: 4
+  pauli_sets: [experiment]
+  data_points: 8
+  standard: {points: 3, tb_step_ns: 8.0}
+  alternating: {points: 2, tb_step_ns: 8.0}
+  bootstrap_resamples: 20
+  extrapolation_points: 3
+  noise_fit: {correlation_times_us: [0.95, 1.0, 1.25, 2.0], target_eps: 0.005}   # inside the reduced scan
+qpt:                            # reduced tomography: 4 sequences, 3 idle times
+  gate_times_ns: [16]
+  t_idle_us: [0.0, 0.2, 0.4]
+  trains: 2
+  randomisations: 2
+  bootstrap_resamples: 20
+  wahwah_parameters: [optimised]
+  heatmap_t_idle_us: 0.2
+readout:                        # the readout stage is cheap (seconds); fewer shots exercise the key
+  shots: 2000

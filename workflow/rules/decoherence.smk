@@ -6,10 +6,13 @@ DEC_GATES = f"results/gates/bias{DEC['bias_point']}.csv"
 DEC_SUPEROPS = f"results/superops/bias{DEC['bias_point']}.csv"
 DEC_OPTIMA = DEC["virtual_z"]["optima_table"]
 ENGINE = ("physics/engine", "control/gateset")
+# A fitted correlation time (decoherence.correlation_time_us: fitted) comes from the RB stage's noise fit.
+NOISE_FIT = ["results/decoherence/correlation_time.json"] if "fitted" in DEC["correlation_time_us"].values() else []
 
 
 rule superops:
     input:
+        correlation=NOISE_FIT,
         gates="results/gates/bias{bias}.csv",
         code=src(*ENGINE),
     output:
@@ -27,6 +30,7 @@ rule superops:
 
 rule coherence:
     input:
+        correlation=NOISE_FIT,
         gates=DEC_GATES,
         superops=DEC_SUPEROPS,
         code=src(*ENGINE, "analysis/coherence"),
@@ -46,6 +50,7 @@ rule coherence:
 
 rule virtual_z:
     input:
+        correlation=NOISE_FIT,
         gates=DEC_GATES,
         superops=DEC_SUPEROPS,
         optima=[DEC_OPTIMA] if DEC_OPTIMA else [],
@@ -69,6 +74,7 @@ rule virtual_z:
 
 rule idling:
     input:
+        correlation=NOISE_FIT,
         code=src(*ENGINE, "analysis/idling"),
     output:
         "results/decoherence/idling.csv",

@@ -1,5 +1,6 @@
 """Helpers shared by the thin Snakemake scripts (imported first by each of them)."""
 
+import json
 import logging
 import sys
 from pathlib import Path
@@ -26,4 +27,13 @@ def open_system_of(snakemake, bias_point=None):
     p = snakemake.params
     bias = p.settings["bias_point"] if bias_point is None else bias_point
     device = load_device(p.device, bias, p.overrides)
-    return system_from_settings(device, p.numerics, p.settings)
+    return system_from_settings(device, p.numerics, resolved_noise(snakemake, p.settings))
+
+
+def resolved_noise(snakemake, settings: dict) -> dict:
+    """``settings`` with each ``fitted`` correlation time replaced by the noise fit's (input ``correlation``)."""
+    taus = settings["correlation_time_us"]
+    if "fitted" not in taus.values():
+        return settings
+    fit = json.loads(Path(snakemake.input.correlation[0]).read_text())
+    return {**settings, "correlation_time_us": {k: fit[k] if v == "fitted" else v for k, v in taus.items()}}

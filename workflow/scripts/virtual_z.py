@@ -4,7 +4,8 @@ import pandas as pd
 
 from common import logger, open_system_of
 from wahwah.io import write_json, write_table
-from wahwah.experiments.virtualz import VirtualZRun, optimised_gates
+from wahwah.control.gateset import optimised_gates
+from wahwah.experiments.virtualz import VirtualZRun
 
 log = logger(snakemake)
 p = snakemake.params

@@ -7,29 +7,11 @@ F2 = (R43 + R54)/2 and F_gate = (F1 + F2 + 1)/3.
 
 from __future__ import annotations
 
+import cvxpy as cp
 import numpy as np
 
+from wahwah.experiments.qpt import qpt_bases
 from wahwah.physics.superop import unvec, vec
-
-
-def _embed(m: np.ndarray, levels: int) -> np.ndarray:
-    out = np.zeros((levels, levels), dtype=complex)
-    out[: m.shape[0], : m.shape[1]] = m
-    return out
-
-
-def qpt_bases(levels: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    """(input P2 embedded in d levels, output P3 embedded in d levels), as in the supplement."""
-    s = 1 / np.sqrt(2)
-    p2 = [np.diag([1, 0]), np.diag([0, 1]), s * np.array([[0, 1], [1, 0]]), s * np.array([[0, -1j], [1j, 0]])]
-    p3 = [np.diag([1, 0, 0]), np.diag([0, 1, 0]), np.diag([0, 0, 1])]
-    for i, j in ((0, 1), (0, 2), (1, 2)):
-        x = np.zeros((3, 3), dtype=complex)
-        y = np.zeros((3, 3), dtype=complex)
-        x[i, j] = x[j, i] = s
-        y[i, j], y[j, i] = -1j * s, 1j * s
-        p3 += [x, y]
-    return [_embed(np.asarray(m, complex), levels) for m in p2], [_embed(m, levels) for m in p3]
 
 
 def transfer_matrix(channel: np.ndarray, levels: int) -> np.ndarray:
@@ -42,3 +24,120 @@ def transfer_matrix(channel: np.ndarray, levels: int) -> np.ndarray:
 def f1_f2(r: np.ndarray) -> tuple[float, float]:
     """(F1, F2) of a transfer matrix (supplement, Eq. F_gate = (F1 + F2 + 1)/3)."""
     return 0.5 * (r[0, 0] + r[1, 1] - r[2, 0] - r[2, 1]), 0.5 * (r[3, 2] + r[4, 3])
+
+
+def f_gate(r: np.ndarray) -> float:
+    """Average gate fidelity to the identity of a transfer matrix: (F1 + F2 + 1)/3."""
+    f1, f2 = f1_f2(r)
+    return (f1 + f2 + 1) / 3
+
+
+def leaked(r: np.ndarray) -> float:
+    """Population outside the qubit subspace for a qubit input, averaged over the six cardinal states: (R31 + R32)/2."""
+    return 0.5 * (r[2, 0] + r[2, 1])
+
+
+def exact_transfer_matrix(outputs: np.ndarray) -> np.ndarray:
+    """R (9, 4) from the outputs (4, d, d) of the input basis P2_q: R_pq = Tr(P3_p E(P2_q))."""
+    _, p3 = qpt_bases(outputs.shape[-1])
+    return np.real(np.einsum("pij,qji->pq", np.array(p3), outputs))
+
+
+def design_matrix(beta: np.ndarray, preparations: list[np.ndarray], pre_rotations: list[np.ndarray]) -> np.ndarray:
+    """A (n_V * n_U * 2, 36) with <V_i>_mn = sum_pq R_pq Tr(V_m^dag M_i V_m P3_p) Tr(P2_q rho_n).
+
+    beta (2, 3): the readout's M_i = sum_j beta_ij Pi_j; preparations: ideal U_n (3, 3), rho_n = U_n|0><0|U_n^dag;
+    pre_rotations: ideal V_m (3, 3). Rows ordered (m, n, i), columns (p, q) row-major.
+    """
+    p2, p3 = qpt_bases(3)
+    m_ops = [np.diag(b).astype(complex) for b in beta]
+    rho = [u[:, :1] @ u[:, :1].conj().T for u in preparations]
+    c_in = np.real(np.array([[np.trace(q @ r) for q in p2] for r in rho]))  # (n, q)
+    c_out = np.real(np.array([[[np.trace(v.conj().T @ mi @ v @ p) for p in p3] for mi in m_ops]
+                              for v in pre_rotations]))  # (m, i, p)
+    a = np.einsum("mip,nq->mnipq", c_out, c_in)
+    return a.reshape(len(pre_rotations) * len(preparations) * 2, 9 * 4)
+
+
+def invert_lsq(voltages: np.ndarray, design: np.ndarray) -> np.ndarray:
+    """Unweighted least-squares R (9, 4) from voltages (n_V, n_U, 2), as the paper did."""
+    r, *_ = np.linalg.lstsq(design, voltages.reshape(-1), rcond=None)
+    return r.reshape(9, 4)
+
+
+def _transfer_maps() -> np.ndarray:
+    """A (36, 6, 6) with R_pq = Re Tr(A_pq J) for the Choi matrix J (qubit input (x) qutrit output).
+
+    J = sum_ab |a><b| (x) E(|a><b|), so E(X) = Tr_in[(X^T (x) 1) J] and
+    R_pq = Tr(P3_p E(P2_q)) = Tr[(P2_q^T (x) P3_p) J]; rows (p, q) row-major.
+    """
+    p2, p3 = qpt_bases(3)
+    return np.array([np.kron(q[:2, :2].T, p) for p in p3 for q in p2])
+
+
+def choi_transfer(choi: np.ndarray) -> np.ndarray:
+    """R (9, 4) of a Choi matrix (6, 6)."""
+    return np.real(np.einsum("kij,ji->k", _transfer_maps(), choi)).reshape(9, 4)
+
+
+def invert_cptp(voltages: np.ndarray, design: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Least squares over completely positive, trace-preserving qubit -> qutrit channels (cvxpy, Clarabel).
+
+    Returns (R (9, 4), Choi matrix J (6, 6)) with J >= 0 and Tr_out J = 1_2.
+    """
+    j = cp.Variable((6, 6), hermitian=True)
+    maps = _transfer_maps()
+    # Re Tr(A J) = <Re A^T, Re J> + <Im A^T, Im J>... written as a linear map on J's entries
+    flat = np.array([m.T.reshape(-1) for m in maps])  # Tr(A J) = sum_ij A_ji J_ij
+    r = cp.real(flat @ cp.vec(j, order="C"))
+    keep = [np.kron(np.eye(2), np.eye(3)[k:k + 1]) for k in range(3)]  # (2, 6): I_2 (x) <k|
+    partial = sum(k @ j @ k.T for k in keep)
+    problem = cp.Problem(cp.Minimize(cp.sum_squares(design @ r - voltages.reshape(-1))),
+                         [j >> 0, partial == np.eye(2)])
+    problem.solve(solver=cp.CLARABEL, tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10, max_iter=500)
+    choi = np.asarray(j.value)
+    return choi_transfer(choi), choi
+
+
+ESTIMATORS = ("lsq", "cptp", "exact")
+
+
+def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_cal: np.ndarray, shots: int,
+               resamples: int, rng: np.random.Generator, preparations: list, pre_rotations: list) -> list[dict]:
+    """Every estimator's transfer matrix and fidelities at each idle time, with bootstrap intervals.
+
+    populations (n_seq, n_t, n_V, n_U, 3), channel_out (n_seq, n_t, 4, d, d) as ``simulate_qpt`` returns
+    them; ``readout``: the true measurement model (ReadoutModel) that turns populations into voltages with
+    shot noise; ``beta_cal``: the calibrated beta the inversion assumes, with the ideal U_n and V_m as the
+    paper did. The sequences are resampled for the intervals of lsq and exact (the CPTP fit, a cone
+    program, gets its point estimate only). Returns dicts with t index, estimator, R, F1, F2, F_gate,
+    P_leak and the F_gate interval.
+    """
+    design = design_matrix(beta_cal, preparations, pre_rotations)
+    pinv = np.linalg.pinv(design)
+    volts = readout.sample(populations, shots, rng)  # per sequence: (n_seq, n_t, n_V, n_U, 2)
+    n_seq = volts.shape[0]
+    idx = rng.integers(0, n_seq, size=(resamples, n_seq))
+    exact = np.array([[exact_transfer_matrix(c) for c in per_t] for per_t in channel_out])  # (n_seq, n_t, 9, 4)
+    rows = []
+    for t in range(volts.shape[1]):
+        v = volts[:, t].mean(axis=0)
+        boot_lsq = (pinv @ volts[idx, t].mean(axis=1).reshape(resamples, -1).T).T.reshape(resamples, 9, 4)
+        boot_exact = exact[idx, t].mean(axis=1)
+        fits = {"lsq": (invert_lsq(v, design), boot_lsq), "cptp": (invert_cptp(v, design)[0], None),
+                "exact": (exact[:, t].mean(axis=0), boot_exact)}
+        for name, (r, boot) in fits.items():
+            f1, f2 = f1_f2(r)
+            lo = hi = np.nan
+            if boot is not None:
+                lo, hi = np.quantile([f_gate(b) for b in boot], [0.025, 0.975])
+            rows.append({"t_index": t, "estimator": name, "R": r, "F1": f1, "F2": f2, "F_gate": f_gate(r),
+                         "F_gate_ci_low": lo, "F_gate_ci_high": hi, "P_leak": leaked(r)})
+    return rows
+
+
+def idle_model(t_us: np.ndarray, t1_us: float, tphi_us: float) -> dict[str, np.ndarray]:
+    """The supplement's true-idling model: F1 = (1 + e^{-t/T1})/2, F2 = e^{-t/(2 T1)} e^{-t^2/T_phi^2}, F_gate."""
+    f1 = 0.5 * (1 + np.exp(-t_us / t1_us))
+    f2 = np.exp(-t_us / (2 * t1_us) - (t_us / tphi_us) ** 2)
+    return {"F1": f1, "F2": f2, "F_gate": (f1 + f2 + 1) / 3}

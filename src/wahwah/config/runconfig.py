@@ -69,6 +69,8 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
         fail(["decoherence", "virtual_z", "coupling_scan", "max"], "must exceed coupling_scan.min")
     if dec["idling"]["t_max_us"] > dec["t_max_us"]:
         fail(["decoherence", "idling", "t_max_us"], f"must not exceed decoherence.t_max_us = {dec['t_max_us']}")
+    check_rb(cfg, counts, fail)
+    check_qpt(cfg, fail)
     land = cfg["landscape"]
     if land["n_Am"] > 1:
         k = -land["Am_min"] * (land["n_Am"] - 1) / (land["Am_max"] - land["Am_min"])
@@ -78,3 +80,46 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
     if land["fm_max_MHz"] <= land["fm_min_MHz"]:
         fail(["landscape", "fm_max_MHz"], f"must exceed fm_min_MHz = {land['fm_min_MHz']}")
     return cfg, device
+
+
+def check_rb(cfg: dict, table: dict, fail) -> None:
+    """The RB stage's bias point, gate times, Table S3 rows, buffers and span are realisable."""
+    rb = cfg["rb"]
+    if rb["bias_point"] not in cfg["bias_points"]:
+        fail(["rb", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
+    for i, tg in enumerate(rb["gate_times_ns"]):
+        if float(tg) not in [float(t) for t in cfg["gate_times_ns"]]:
+            fail(["rb", "gate_times_ns", i], f"{tg} is not one of gate_times_ns {cfg['gate_times_ns']}")
+        if "paper" in rb["wahwah_parameters"]:
+            for theta in ("pi", "pi/2"):
+                if (rb["bias_point"], float(tg), "qa", "wahwah", theta) not in table:
+                    fail(["rb", "wahwah_parameters"], f"'paper' needs a Table S3 row (pulses.table) for the Wah-Wah "
+                         f"{theta} Q_a pulse at bias point {rb['bias_point']}, tg_ns {tg}; allowed: [optimised]")
+        tb_alt = rb["alternating"]["tb_min_ns"]
+        if tb_alt is not None and tb_alt < float(tg) + 4.0:
+            fail(["rb", "alternating", "tb_min_ns"], f"{tb_alt} ns is shorter than t_g + 4 ns = {float(tg) + 4:g} ns "
+                 f"at tg_ns {tg}: the other transmon's pulse must fit centred in the buffer; allowed: >= t_g + 4 ns "
+                 "or null (t_g + 4 ns)")
+    if rb["span_us"] > cfg["decoherence"]["t_max_us"]:
+        fail(["rb", "span_us"], f"must not exceed decoherence.t_max_us = {cfg['decoherence']['t_max_us']} "
+             "(the noise ensemble is exact up to that time)")
+
+
+def check_qpt(cfg: dict, fail) -> None:
+    """Tomography runs on RB's gate times and pulse sets, within the noise ensemble's time and Q_a's sequences."""
+    qpt, rb = cfg["qpt"], cfg["rb"]
+    for i, tg in enumerate(qpt["gate_times_ns"]):
+        if float(tg) not in [float(t) for t in rb["gate_times_ns"]]:
+            fail(["qpt", "gate_times_ns", i], f"{tg} is not one of rb.gate_times_ns {rb['gate_times_ns']} "
+                 "(tomography plays the RB stage's Q_a pulses)")
+    for i, p in enumerate(qpt["wahwah_parameters"]):
+        if p not in rb["wahwah_parameters"]:
+            fail(["qpt", "wahwah_parameters", i], f"{p} is not one of rb.wahwah_parameters {rb['wahwah_parameters']}")
+    longest = 3 * max(float(t) for t in qpt["gate_times_ns"])  # the preparation and two pre-rotation pulses
+    for i, t in enumerate(qpt["t_idle_us"]):
+        if 1e3 * t + longest > 1e3 * cfg["decoherence"]["t_max_us"]:
+            fail(["qpt", "t_idle_us", i], f"{t} us: with its pulses the sequence outlasts decoherence.t_max_us = "
+                 f"{cfg['decoherence']['t_max_us']} us, beyond which the noise ensemble is not exact; allowed: "
+                 f"<= {cfg['decoherence']['t_max_us'] - longest * 1e-3:.3f} us")
+    if qpt["heatmap_t_idle_us"] not in qpt["t_idle_us"]:
+        fail(["qpt", "heatmap_t_idle_us"], f"must be one of qpt.t_idle_us {qpt['t_idle_us']}")

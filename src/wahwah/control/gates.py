@@ -197,3 +197,8 @@ def calibrate_batch(propagate, theta: float, x0, beta0, tol: float = 1e-7, max_i
         converged[a[done]] = True
         converged[a[rejected & (np.max(box[a], axis=1) < tol)]] = True
     return BatchCalibration(p[:, 0], p[:, 1], u, f, converged, iterations)
+
+
+def pulse_virtual_z(op: DrivenTransmon, shape: Shape, amplitude: float, theta: float, dt_ns: float) -> float:
+    """The z rotation (rad) a pulse leaves on its own transmon, Rz(a) Rx(theta) ~ U_q (the gate's virtual Z)."""
+    return virtual_z(pulse_propagator(op, shape, amplitude, dt_ns), theta)

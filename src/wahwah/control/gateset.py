@@ -131,3 +131,75 @@ def row_superops(system: OpenSystem, row, cache_dir=None) -> GateSuperops:
     """Superoperators of a row of the gates table (its carrier is its target's f01)."""
     shape, amplitude = gate_from_row(row)
     return gate_superops(system, shape, amplitude, str(row["target"]), cache_dir)
+
+
+def optimised_gates(optima: pd.DataFrame, bias_point: int, tg_ns: float, sigma_over_tg: float,
+                    edge_offset: bool) -> dict[str, tuple[Shape, float]]:
+    """theta -> (shape, amplitude rad/ns) of the optimised Wah-Wah pulses of an optima table.
+
+    Columns used: bias_point, tg_ns, theta, Am_opt, fm_MHz_opt, beta_ns_opt, A_theta_MHz_opt.
+    """
+    sel = optima[(optima.bias_point == bias_point) & np.isclose(optima.tg_ns, tg_ns)]
+    out = {}
+    for _, r in sel.iterrows():
+        shape = Shape(float(tg_ns), float(r.Am_opt), float(r.fm_MHz_opt), float(r.beta_ns_opt),
+                      sigma_ns=sigma_over_tg * tg_ns, edge_offset=edge_offset)
+        out[str(r.theta)] = (shape, float(r.A_theta_MHz_opt) / MHZ_PER_RAD_NS)
+    return out
+
+
+# Per-step cost of an RB operating point: Q_a gate error plus the Q_b leakage of one pulse
+# (the landscape's max_phi P2b after n_pulses pulses, divided by n_pulses).
+OPERATING_CANDIDATES = ("opt", "local")
+
+
+def rb_operating_points(optima: pd.DataFrame, n_pulses: int) -> pd.DataFrame:
+    """Per optima row and candidate (``opt``: least P2b under the gate-error cap, ``local``: the
+    valley bottom without the cap): its per-step cost, and ``selected`` for the cheapest one."""
+    rows = []
+    for _, r in optima.iterrows():
+        costs = {c: float(r[f"gate_error_{c}"]) + float(r[f"max_P2b_{c}"]) / n_pulses for c in OPERATING_CANDIDATES}
+        best = min(costs, key=costs.get)
+        for c in OPERATING_CANDIDATES:
+            rows.append({"bias_point": r.bias_point, "tg_ns": r.tg_ns, "theta": r.theta, "candidate": c,
+                         "Am": r[f"Am_{c}"], "fm_MHz": r[f"fm_MHz_{c}"], "beta_ns": r[f"beta_ns_{c}"],
+                         "gate_error": r[f"gate_error_{c}"], "max_P2b": r[f"max_P2b_{c}"],
+                         "cost_per_pulse": costs[c], "selected": c == best})
+    return pd.DataFrame(rows)
+
+
+@dataclass(frozen=True)
+class Pulse:
+    """One pulse of an RB gate set: its carrier, kind and (shape, amplitude in rad/ns)."""
+
+    carrier: str
+    envelope: str
+    parameters: str
+    theta: str
+    shape: Shape
+    amplitude: float
+
+
+def rb_pulses(device: Device, gates: pd.DataFrame, points: pd.DataFrame, tg_ns: float, drag_parameters: str,
+              wahwah_parameters: list[str], cfg: dict) -> list[Pulse]:
+    """The pulses RB uses at ``tg_ns``: Q_a and Q_b DRAG (gates-table rows of ``drag_parameters``), Q_a
+    Wah-Wah from Table S3 (``paper``) and at the selected operating point (``optimised``; A_theta
+    calibrated there with beta fixed, as the gate stage does)."""
+    out = []
+    for target in ("qa", "qb"):
+        for theta in THETAS:
+            row = select_gate(gates, tg_ns=tg_ns, target=target, envelope="drag", theta=theta,
+                              parameters=drag_parameters)
+            out.append(Pulse(target, "drag", drag_parameters, theta, *gate_from_row(row)))
+    for params in wahwah_parameters:
+        for theta in THETAS:
+            if params == "paper":
+                row = select_gate(gates, tg_ns=tg_ns, target="qa", envelope="wahwah", theta=theta, parameters="paper")
+                out.append(Pulse("qa", "wahwah", "paper", theta, *gate_from_row(row)))
+                continue
+            sel = points[np.isclose(points.tg_ns, tg_ns) & (points.theta == theta) & points.selected].iloc[0]
+            spec = GateSpec(device.bias_point, float(tg_ns), "qa", "wahwah", theta, "paper", float(sel.Am),
+                            float(sel.fm_MHz), float(sel.beta_ns), float(sel.beta_ns))
+            gate = calibrate_spec(device, spec, cfg["pulses"], cfg["numerics"], cfg["calibration"]["xtol"])
+            out.append(Pulse("qa", "wahwah", "optimised", theta, gate.shape, gate.amplitude))
+    return out

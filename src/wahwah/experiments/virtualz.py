@@ -21,7 +21,6 @@ from scipy.optimize import brentq
 from wahwah.experiments.coherence import ground
 from wahwah.physics.engine import GateSuperops, OpenSystem, Register, gate_superops
 from wahwah.control.gateset import row_superops, select_gate
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape
 
 AXES = {"x": 0.0, "y": np.pi / 2}
 
@@ -64,21 +63,6 @@ def with_coupling(system: OpenSystem, drive: str, transmon: str, lambda1: float)
 def fit_coupling(phase_of, target_deg: float, bracket: tuple[float, float]) -> float:
     """lambda_1 in ``bracket`` with |phase_of(lambda_1)| = target (deg per pulse), by root finding."""
     return float(brentq(lambda lam: abs(phase_of(lam)) - target_deg, *bracket, xtol=1e-6))
-
-
-def optimised_gates(optima: pd.DataFrame, bias_point: int, tg_ns: float, sigma_over_tg: float,
-                    edge_offset: bool) -> dict[str, tuple[Shape, float]]:
-    """theta -> (shape, amplitude rad/ns) of the optimised Wah-Wah pulses of an optima table.
-
-    Columns used: bias_point, tg_ns, theta, Am_opt, fm_MHz_opt, beta_ns_opt, A_theta_MHz_opt.
-    """
-    sel = optima[(optima.bias_point == bias_point) & np.isclose(optima.tg_ns, tg_ns)]
-    out = {}
-    for _, r in sel.iterrows():
-        shape = Shape(float(tg_ns), float(r.Am_opt), float(r.fm_MHz_opt), float(r.beta_ns_opt),
-                      sigma_ns=sigma_over_tg * tg_ns, edge_offset=edge_offset)
-        out[str(r.theta)] = (shape, float(r.A_theta_MHz_opt) / MHZ_PER_RAD_NS)
-    return out
 
 
 # (spectator, driven, envelope, theta) -> phase the paper measured (deg per pulse); None: not quoted
@@ -151,3 +135,19 @@ class VirtualZRun:
                          "linear_fit_rms_deg": float(max(np.rad2deg(v[1]) for v in per_axis.values())),
                          "lambda1_qb_drive_on_qa": float(system.device.couplings["qb"]["qa"][0])})
         return pd.DataFrame(rows), pd.concat(traces, ignore_index=True), scan, coupling
+
+
+def rb_phase_table(run: VirtualZRun, system: OpenSystem, pulses: list, superops: dict, own: dict,
+                   axis: str = "x") -> pd.DataFrame:
+    """Induced spectator phase (rad per pulse) of every RB pulse, and the phase each leaves on its own
+    transmon (``own``, the gate's virtual Z). ``pulses``: control.gateset.Pulse; ``superops[i]`` their
+    GateSuperops; ``system`` carries the coupling of the omega_01^b drive to Q_a used by RB."""
+    rows = []
+    for i, p in enumerate(pulses):
+        spectator = "qb" if p.carrier == "qa" else "qa"
+        alpha, rms = phase_per_pulse(run.phases(system, spectator, superops[i], axis))
+        rows.append({"tg_ns": p.shape.tg_ns, "carrier": p.carrier, "envelope": p.envelope,
+                     "parameters": p.parameters, "theta": p.theta, "spectator": spectator,
+                     "spectator_phase_rad": alpha, "spectator_phase_deg": np.rad2deg(alpha),
+                     "linear_fit_rms_deg": np.rad2deg(rms), "own_phase_rad": own[i]})
+    return pd.DataFrame(rows)

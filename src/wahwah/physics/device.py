@@ -13,6 +13,23 @@ import numpy as np
 from wahwah.config.configtools import ConfigError, deep_merge
 from wahwah.config.devicefile import TRANSMONS, load_device_file
 TWO_PI = 2.0 * np.pi
+CARRIER_12_SUFFIX = "12"  # drive "<k>12": the carrier at f12 of transmon k (1-2 pulses)
+
+
+def carrier_12(transmon: str) -> str:
+    """Name of the drive carrier at the 1-2 transition of ``transmon`` (e.g. ``"qb12"``)."""
+    return f"{transmon}{CARRIER_12_SUFFIX}"
+
+
+def drive_line(drive: str) -> str:
+    """The drive whose couplings a carrier uses: ``"<k>12"`` -> ``k``, any other name itself.
+
+    A 1-2 tone of transmon k reaches both transmons through the same feedline as its 0-1
+    tone; the couplings are per transition, so it takes those of drive k (config/README.md,
+    "Readout (issue 9)").
+    """
+    base = drive[: -len(CARRIER_12_SUFFIX)]
+    return base if drive.endswith(CARRIER_12_SUFFIX) and base in TRANSMONS else drive
 
 
 @dataclass(frozen=True)
@@ -56,8 +73,9 @@ class Device:
     source: str = ""
 
     def carrier_GHz(self, drive: str) -> float:
-        """Carrier of a drive: the f01 of the transmon it is named after."""
-        return self.transmons[drive].f01_GHz
+        """Carrier of a drive: the f01 of the transmon it is named after, or its f12 for ``"<k>12"``."""
+        line = drive_line(drive)
+        return self.transmons[line].f12_GHz if drive != line else self.transmons[line].f01_GHz
 
     def delta_MHz(self) -> float:
         """delta = f12 of Q_b - f01 of Q_a, in MHz."""
@@ -70,8 +88,11 @@ class Device:
         return TWO_PI * f
 
     def lambdas(self, drive: str, transmon: str, levels: int) -> np.ndarray:
-        """Couplings lambda_l, l = 1 .. levels-1; beyond the listed ones extended as sqrt(l)."""
-        given = list(self.couplings[drive][transmon])
+        """Couplings lambda_l, l = 1 .. levels-1; beyond the listed ones extended as sqrt(l).
+
+        A 1-2 carrier ``"<k>12"`` couples as drive ``k`` (same feedline, see :func:`drive_line`).
+        """
+        given = list(self.couplings[drive_line(drive)][transmon])
         while len(given) < levels - 1:
             last = len(given)
             given.append(given[-1] * np.sqrt((last + 1) / last))

@@ -27,7 +27,15 @@ from wahwah.physics.decoherence import (Noise, correlated_noise_from_table, ense
 from wahwah.physics.device import TRANSMONS, TWO_PI, Device
 from wahwah.physics.model import driven_transmon
 from wahwah.physics.pulses import Shape
-from wahwah.physics.superop import idle_superop, open_transmon, pulse_superop, to_own_frame, vec, unvec, with_phase
+from wahwah.physics.superop import (frame_phase_exponents, idle_superop, open_transmon, pulse_superop, to_own_frame,
+                                   unvec, vec, with_phase)
+
+
+def member_apply(stack: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Each member's matrix on its state: stack (M, D, D), v (M, D) or (n, M, D) -> same shape as v."""
+    if v.ndim == 2:
+        return np.einsum("mij,mj->mi", stack, v)
+    return np.matmul(stack, v.transpose(1, 2, 0)).transpose(2, 0, 1)
 
 
 @dataclass
@@ -86,14 +94,14 @@ class OpenSystem:
         return self._idle_l0[key]
 
     def idle_apply(self, transmon: str, duration_ns: float, v: np.ndarray) -> np.ndarray:
-        """Member states (M, D^2) after an exact idle, with jumps between members if any.
+        """Member states (..., M, D^2) after an exact idle, with jumps between members if any.
 
         With jumps the joint generator splits into sectors: the populations (relaxation,
         the same for every member, commuting with the jumps: exp(P t) x exp(K t)) and each
         coherence rho_ij (a rate per member: exp((diag(rates) + K) t), M x M).
         """
         if self.jumps.get(transmon) is None:
-            return np.einsum("mij,mj->mi", self.idle(transmon, duration_ns), v)
+            return member_apply(self.idle(transmon, duration_ns), v)
         pop, coh, p_block, rates = self._sectors(transmon)
         key = ("idle", transmon, duration_ns)
         if key not in self._idle_l0:  # propagators per length (sequences reuse a few)
@@ -103,8 +111,11 @@ class OpenSystem:
                                   expm(gens * duration_ns))
         left, right, coh_prop = self._idle_l0[key]
         out = np.empty_like(v)
-        out[:, pop] = left @ v[:, pop] @ right
-        out[:, coh] = np.einsum("cmn,nc->mc", coh_prop, v[:, coh])
+        out[..., pop] = left @ v[..., pop] @ right
+        if v.ndim == 2:
+            out[:, coh] = np.einsum("cmn,nc->mc", coh_prop, v[:, coh])
+        else:  # (n, M, n_coh): one (M, M) @ (M, n) product per coherence
+            out[..., coh] = np.matmul(coh_prop, v[..., coh].transpose(2, 1, 0)).transpose(2, 1, 0)
         return out
 
     def _sectors(self, transmon: str):
@@ -174,6 +185,12 @@ def open_system(device: Device, levels: int, dt_ns: float, t_max_us: float, quad
     return OpenSystem(device, levels, dt_ns, noise, dets, weights, jumps)
 
 
+def noiseless(system: OpenSystem) -> OpenSystem:
+    """The same device and numerics without decoherence (one member, no dissipation): coherent errors only."""
+    zero = Noise(np.inf, np.inf, 0.0, 0.0)
+    return open_system(system.device, system.levels, system.dt_ns, 1.0, 1.0, noise={k: zero for k in TRANSMONS})
+
+
 @dataclass(frozen=True)
 class GateSuperops:
     """A pulse of one carrier on both transmons: superoperators (M, D, D) in qubit frames.
@@ -204,6 +221,24 @@ def gate_superops(system: OpenSystem, shape: Shape, amplitude: float, carrier: s
         arrays, keys[k], hits[k] = cached_arrays(cache_dir, inputs, compute)
         sops[k] = arrays["superops"]
     return GateSuperops(carrier, shape.tg_ns, sops, offsets, keys, hits)
+
+
+def ideal_gate_superops(system: OpenSystem, carrier: str, unitary: np.ndarray, tg_ns: float) -> GateSuperops:
+    """An ideal gate of ``carrier``: ``unitary`` (2 x 2, qubit subspace) halfway through t_g of free decay.
+
+    The carrier's transmon gets exp(L0 t_g/2) Ad(U) exp(L0 t_g/2) per member, the other one
+    free evolution exp(L0 t_g): the decoherence limit of a gate (no leakage, no crosstalk).
+    """
+    d = system.levels
+    u = np.eye(d, dtype=complex)
+    u[:2, :2] = unitary
+    ad = np.kron(u.conj(), u)  # vec(U rho U^dagger) = (U* kron U) vec(rho), column stacking
+    sops = {}
+    for k in TRANSMONS:
+        half = system.idle(k, tg_ns / 2)
+        sops[k] = half @ ad @ half if k == carrier else system.idle(k, tg_ns)
+    return GateSuperops(carrier, tg_ns, sops, {k: 0.0 for k in TRANSMONS}, {k: "" for k in TRANSMONS},
+                        {k: False for k in TRANSMONS})
 
 
 class Register:
@@ -247,6 +282,67 @@ class Register:
     def rho(self, transmon: str) -> np.ndarray:
         """Ensemble-averaged density matrix (d, d) of ``transmon`` in its qubit frame."""
         return unvec(self.system.weights[transmon] @ self.v[transmon])
+
+
+class Batch:
+    """One transmon through n sequences of equal timing at once: states (n, M, D^2) in its qubit frame.
+
+    The sequences share the time grid (ns from 0) but not their gates: each pulse takes a
+    drive phase per sequence (frames and virtual Zs are the caller's), and sequences whose
+    gate is the identity idle for the pulse's duration instead (exactly).
+    """
+
+    def __init__(self, system: OpenSystem, transmon: str, state: np.ndarray, n: int):
+        s = np.asarray(state, dtype=complex)
+        rho = np.outer(s, s.conj()) if s.ndim == 1 else s
+        self.system, self.transmon, self.t = system, transmon, 0.0
+        self.v = np.broadcast_to(vec(rho), (n, len(system.weights[transmon]), rho.size)).copy()
+        self._phase_diff = frame_phase_exponents(system.levels)
+
+    def copy(self) -> "Batch":
+        out = object.__new__(Batch)
+        out.__dict__.update(self.__dict__)
+        out.v = self.v.copy()
+        return out
+
+    def idle(self, duration_ns: float) -> "Batch":
+        if duration_ns > 0:
+            self.v = self.system.idle_apply(self.transmon, duration_ns, self.v)
+            self.t += duration_ns
+        return self
+
+    def pulse(self, gate: GateSuperops, phase_rad: np.ndarray, active: np.ndarray | None = None) -> "Batch":
+        """``gate`` with drive phase ``phase_rad`` (n,) starting now; ``active`` False: idle instead."""
+        k = self.transmon
+        if active is not None and not active.any():
+            return self.idle(gate.tg_ns)
+        idled = None if active is None or active.all() else self.system.idle_apply(k, gate.tg_ns, self.v)
+        angle = np.asarray(phase_rad, dtype=float) + gate.offsets[k] * self.t
+        p = np.exp(1j * np.multiply.outer(angle, self._phase_diff))[:, None, :]  # (n, 1, D^2)
+        half = self.system.jump(k, gate.tg_ns / 2)
+        v = self.v if half is None else half @ self.v
+        v = p * member_apply(gate.superops[k], p.conj() * v)
+        v = v if half is None else half @ v
+        self.v = v if idled is None else np.where(active[:, None, None], v, idled)
+        self.t += gate.tg_ns
+        return self
+
+    def pulse_select(self, gates: list[GateSuperops], which: np.ndarray, phase_rad: np.ndarray) -> "Batch":
+        """One slot in which sequence s plays ``gates[which[s]]`` (all of one duration), or idles (which = -1)."""
+        start, t0 = self.v, self.t
+        out = self.system.idle_apply(self.transmon, gates[0].tg_ns, start)
+        for i, gate in enumerate(gates):
+            if np.any(which == i):
+                self.v, self.t = start, t0
+                self.pulse(gate, phase_rad)
+                out = np.where((which == i)[:, None, None], self.v, out)
+        self.v, self.t = out, t0 + gates[0].tg_ns
+        return self
+
+    def populations(self) -> np.ndarray:
+        """Ensemble-averaged level populations (n, d)."""
+        d = self.system.levels
+        return np.real(np.einsum("m,nmi->ni", self.system.weights[self.transmon], self.v[:, :, :: d + 1]))
 
 
 def system_from_settings(device: Device, numerics: dict, settings: dict) -> OpenSystem:

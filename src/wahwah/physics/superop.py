@@ -76,9 +76,13 @@ def frame_phases(levels: int, angle_rad) -> np.ndarray:
 
     Column stacking: entry i + d*j is exp(i angle (n_i - n_j)).
     """
+    return np.exp(1j * np.multiply.outer(np.asarray(angle_rad, dtype=float), frame_phase_exponents(levels)))
+
+
+def frame_phase_exponents(levels: int) -> np.ndarray:
+    """n_i - n_j at the column-stacked index i + d*j (d^2,): the exponent of ``frame_phases`` per angle."""
     n = number_operator(levels)
-    diff = (n[:, None] - n[None, :]).T.reshape(-1)  # index i + d*j -> n_i - n_j
-    return np.exp(1j * np.multiply.outer(np.asarray(angle_rad, dtype=float), diff))
+    return (n[:, None] - n[None, :]).T.reshape(-1)
 
 
 def with_phase(s: np.ndarray, angle_rad) -> np.ndarray:

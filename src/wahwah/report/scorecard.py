@@ -139,3 +139,113 @@ def decoherence_scorecard(t2: pd.DataFrame, vz: pd.DataFrame, coupling: dict) ->
     rows.append(row("omega01b-drive coupling lambda1 to Qa reproducing 9.3 deg per pi (fitted)", np.nan,
                     coupling["fitted"], "1", "main text (fit); Table S-couplings gives no value"))
     return scorecard_rows(rows)
+
+
+# RB stage (Figs. 3 and S4). EPS from the selected (amplitude-free) fit unless a row names
+# the paper's model; "shortest" t_s: t_b = 2 ns standard, t_b = t_g + 4 ns alternating.
+def _rb_case(eps: pd.DataFrame, target: str, mode: str, target_env: str, other_env: str,
+             target_params: str | None = None, other_params: str | None = None) -> pd.DataFrame:
+    sel = eps[(eps.target == target) & (eps["mode"] == mode) & (eps.target_envelope == target_env)
+              & (eps.other_envelope == other_env)]
+    if target_params:
+        sel = sel[sel.target_parameters == target_params]
+    if other_params:
+        sel = sel[sel.other_parameters == other_params]
+    return sel
+
+
+def _at_shortest(sel: pd.DataFrame, model: str | None = None) -> pd.Series:
+    sel = sel[np.isclose(sel.ts_ns, sel.ts_ns.min())]
+    return (sel[sel.selected] if model is None else sel[sel.model == model]).iloc[0]
+
+
+def rb_scorecard(eps: pd.DataFrame, extrapolation: pd.DataFrame, main_tg: float, pauli_set: str,
+                 noise_fit: dict | None = None) -> pd.DataFrame:
+    """The RB numbers the paper quotes (Fig. 3, its caption, the supplement, the abstract) and Fig. S4's.
+
+    With ``noise_fit`` (Q_b's correlation time fitted to its minimal standard-RB EPS) that row is
+    marked ``consumed_by_fit``: it is an input of the model, not a prediction.
+    """
+    rows = []
+    if noise_fit is not None:
+        rows.append(row("Qb low-frequency noise correlation time tau_c (fitted)", np.nan, noise_fit["qb"], "us",
+                        f"fit to the {noise_fit['measurement']} = {noise_fit['target_eps']:g}"))
+    base = eps[eps.pauli_set == pauli_set]
+    src3 = "Fig. 3 and main text"
+    for tg in sorted(base.tg_ns.unique()):
+        at = base[np.isclose(base.tg_ns, tg)]
+        main = np.isclose(tg, main_tg)
+        tag = f"tg = {tg:g} ns"
+        src = src3 if main else "Fig. S4"
+        for target, env, params, name in (("qb", "drag", None, "Qb DRAG"), ("qa", "drag", None, "Qa DRAG"),
+                                          ("qa", "wahwah", "paper", "Qa Wah-Wah (Table S3)"),
+                                          ("qa", "wahwah", "optimised", "Qa Wah-Wah (optimised)")):
+            sel = _rb_case(at, target, "standard", env, "none", params)
+            sel = sel[sel.selected]
+            best = sel.loc[sel.eps.idxmin()]
+            rows.append(row(f"minimal standard-RB EPS, {name}, {tag} (t_s = {best.ts_ns:g} ns)",
+                            0.004 if main and env == "drag" else np.nan, best.eps, "1", src))
+            if noise_fit is not None and main and target == "qb":
+                rows[-1]["consumed_by_fit"] = "decoherence.correlation_time_us.qb"
+        for target, name, paper in (("qb", "Qb", (-6e-4, 9e-4)), ("qa", "Qa", (-7e-4, 9e-4))):
+            ex = extrapolation[(extrapolation.target == target) & (extrapolation["mode"] == "standard")
+                               & (extrapolation.target_envelope == "drag") & np.isclose(extrapolation.tg_ns, tg)
+                               & (extrapolation.pauli_set == pauli_set)].iloc[0]
+            rows.append(row(f"standard-RB EPS(t_s) intercept at t_s = 0, {name} DRAG, {tag}",
+                            paper[0] if main else np.nan, ex.intercept, "1", "Fig. 3 caption" if main else "Fig. S4"))
+            rows.append(row(f"... its 95 % half-width, {name} DRAG, {tag}", paper[1] if main else np.nan,
+                            (ex.intercept_ci_high - ex.intercept_ci_low) / 2, "1", "Fig. 3 caption" if main else "Fig. S4"))
+        drag = _rb_case(at, "qb", "alternating", "drag", "drag")
+        rows.append(row(f"alternating-RB EPS of Qb with Qa DRAG, {tag} (shortest t_s = {drag.ts_ns.min():g} ns)",
+                        0.05 if main else np.nan, _at_shortest(drag).eps, "1", src))
+        rows.append(row(f"... leakage-model EPS (paper's estimator), {tag}", 0.05 if main else np.nan,
+                        _at_shortest(drag, "leakage").eps, "1", "supplement, RB"))
+        rows.append(row(f"... leakage-model asymptote A, {tag}", 0.33 if main else np.nan,
+                        _at_shortest(drag, "leakage").A, "1", "supplement, RB (at 't_s = 36 ns', see config/README)"))
+        for params in ("paper", "optimised"):
+            ww = _rb_case(at, "qb", "alternating", "drag", "wahwah", other_params=params)
+            qa = _rb_case(at, "qa", "alternating", "wahwah", "drag", target_params=params)
+            if ww.empty:
+                continue
+            label = "Table S3" if params == "paper" else "optimised"
+            for who, sel in (("Qb with Qa Wah-Wah", ww), ("Qa Wah-Wah with Qb DRAG", qa)):
+                rows.append(row(f"alternating-RB EPS of {who} ({label}), {tag}", 0.009 if main else np.nan,
+                                _at_shortest(sel).eps, "1", "abstract: 0.8-1.0 %" if main else "Fig. S4"))
+            rows.append(row(f"standard-model asymptote A, Qb alternating with Qa Wah-Wah ({label}), {tag}",
+                            0.5 if main else np.nan, _at_shortest(ww, "standard").A, "1", "supplement, RB (0.50 +- 0.05)"))
+        qb = _rb_case(at, "qb", "standard", "drag", "none")
+        rows.append(row(f"standard-model asymptote A, Qb standard RB, {tag}", 0.5 if main else np.nan,
+                        _at_shortest(qb, "standard").A, "1", "supplement, RB (0.50 +- 0.05)"))
+    return scorecard_rows(rows)
+
+
+# Tomography stage (Figs. 4 and S5), from the paper's estimator (least squares through the readout).
+def qpt_scorecard(table: pd.DataFrame) -> pd.DataFrame:
+    """True idling against the model, Wah-Wah's distance from true idling, DRAG's shortfall and its F1/F2 split."""
+    rows = []
+    lsq = table[table.estimator == "lsq"]
+    for tg in sorted(lsq.tg_ns.unique()):
+        at = lsq[np.isclose(lsq.tg_ns, tg)]
+        true = at[at.scenario == "true_idle"].set_index("t_idle_ns").sort_index()
+        src = "Fig. 4" if np.isclose(tg, 16) else "Fig. 4 (c, d)"
+        for t_us in (1.0, 2.0):
+            if np.isclose(true.index, 1e3 * t_us).any():
+                r = true.loc[true.index[np.isclose(true.index, 1e3 * t_us)][0]]
+                rows.append(row(f"true-idling F_gate at t_i = {t_us:g} us, tg = {tg:g} ns (model: T1, simulated T_phi)",
+                                r.F_gate_model, r.F_gate, "1", f"{src}, supplement model"))
+        for (scenario, params), grp in at[at.scenario != "true_idle"].groupby(["scenario", "parameters"]):
+            g = grp.set_index("t_idle_ns").sort_index()
+            diff = g.F_gate - true.F_gate.reindex(g.index)
+            if scenario == "wahwah_rb":
+                rows.append(row(f"max |F_gate(Qa Wah-Wah RB, {params}) - F_gate(true idle)|, tg = {tg:g} ns", 0.0,
+                                float(diff.abs().max()), "1", f"{src}: indistinguishable"))
+                continue
+            worst = diff.idxmin()
+            rows.append(row(f"largest F_gate shortfall under Qa DRAG RB, tg = {tg:g} ns (t_i = {worst / 1e3:g} us)",
+                            np.nan, float(-diff.min()), "1", f"{src}: worse at shorter tg"))
+            for q, what in (("F1", "population transfer"), ("F2", "coherence")):
+                rows.append(row(f"... its {q} shortfall ({what}), tg = {tg:g} ns", np.nan,
+                                float(true.loc[worst, q] - g.loc[worst, q]), "1", "Fig. S5: leakage, not phase"))
+            rows.append(row(f"... leaked population P_leak there, tg = {tg:g} ns", np.nan, float(g.loc[worst, "P_leak"]),
+                            "1", "Fig. S5"))
+    return scorecard_rows(rows)

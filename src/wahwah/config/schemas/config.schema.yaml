@@ -84,7 +84,7 @@ properties:
         default: {}
         properties:
           qa: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null}
-          qb: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null}
+          qb: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}, {type: string, enum: [fitted]}], default: null}
       telegraph_states: {type: integer, minimum: 3, maximum: 80, default: 25}
       coherence:
         type: object
@@ -130,6 +130,95 @@ properties:
           transmon: {type: string, enum: [qa, qb], default: qb}
           t_max_us: {$ref: "#/$defs/positive", default: 4.0}
           points: {type: integer, minimum: 2, default: 81}
+  rb:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: randomized benchmarking (Figs. 3 and S4)
+    properties:
+      bias_point: {type: integer, default: 1}
+      gate_times_ns:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive"}
+        default: [16, 20, 24]
+      span_us: {$ref: "#/$defs/positive", default: 4.0}
+      trains: {type: integer, minimum: 1, default: 5}
+      randomisations: {type: integer, minimum: 1, default: 8}
+      seed: {type: integer, minimum: 0, default: 2014}
+      pauli_sets:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [experiment, corrected]}
+        default: [experiment, corrected]
+      data_points: {type: integer, minimum: 4, default: 30}
+      drag_parameters: {type: string, enum: [paper, calibrated], default: calibrated}
+      wahwah_parameters:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [paper, optimised]}
+        default: [paper, optimised]
+      standard:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          tb_min_ns: {type: number, minimum: 0, default: 2.0}
+          tb_step_ns: {$ref: "#/$defs/positive", default: 4.0}
+          points: {type: integer, minimum: 1, default: 12}
+      alternating:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          tb_min_ns: {oneOf: [{type: "null"}, {type: number, minimum: 0}], default: null}
+          tb_step_ns: {$ref: "#/$defs/positive", default: 4.0}
+          points: {type: integer, minimum: 1, default: 8}
+      virtual_z: {type: boolean, default: true}
+      bootstrap_resamples: {type: integer, minimum: 10, default: 200}
+      extrapolation_points: {type: integer, minimum: 3, default: 10}
+      noise_fit:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          correlation_times_us:
+            type: array
+            minItems: 2
+            items: {$ref: "#/$defs/positive"}
+            default: [0.95, 1.0, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0]
+          target_eps: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.004}
+  qpt:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: process tomography of idling Q_b (Figs. 4 and S5), at rb.bias_point
+    properties:
+      gate_times_ns:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive"}
+        default: [16, 20, 24]
+      t_idle_us:
+        type: array
+        minItems: 2
+        items: {type: number, minimum: 0}
+        default: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
+      tb_ns: {type: number, minimum: 0, default: 2.0}
+      trains: {type: integer, minimum: 1, default: 8}
+      randomisations: {type: integer, minimum: 1, default: 8}
+      seed: {type: integer, minimum: 0, default: 2015}
+      shots_per_sequence: {type: integer, minimum: 1, default: 500}
+      bootstrap_resamples: {type: integer, minimum: 10, default: 200}
+      wahwah_parameters:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [paper, optimised]}
+        default: [paper, optimised]
+      heatmap_t_idle_us: {type: number, minimum: 0, default: 1.0}
   landscape:
     type: object
     additionalProperties: false
@@ -150,3 +239,15 @@ properties:
       max_iterations: {type: integer, minimum: 1, default: 40}
       optimiser_starts: {type: integer, minimum: 1, default: 3}
       optimiser_max_evals: {type: integer, minimum: 10, default: 200}
+  readout:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: dispersive readout, beta calibration, 1-2 pulses and the pulse tune-up (issue 9), at rb.bias_point
+    properties:
+      tg_ns: {$ref: "#/$defs/positive", default: 16}
+      shots: {type: integer, minimum: 1, default: 10000}
+      seed: {type: integer, minimum: 0, default: 2014}
+      buffer_ns: {type: number, minimum: 0, default: 2.0}
+      tuneup_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.2}
+      beta12_start_ns: {type: number, default: 0.3}

@@ -1,0 +1,266 @@
+"""The ``wahwah`` console command: design Wah-Wah pulses, check run configs, inspect devices.
+
+The top layer of the package: it imports only the library (config, physics, control,
+report, io), never the figures or the workflow. Frequencies f = omega / 2pi: GHz for
+transitions, MHz for delta, A_theta and f_m; times in ns.
+
+    wahwah design DEVICE.yaml --bias-point 1 --tg 16 --theta pi   # best Wah-Wah pulse vs DRAG
+    wahwah check config/config.yaml [MORE.yaml ...]                # validate as the workflow does
+    wahwah device DEVICE.yaml [--bias-point N]                     # frequencies, delta, couplings
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+
+from wahwah.config.configtools import ConfigError, deep_merge, file_setting, load_yaml, validate
+from wahwah.config.devicefile import load_device_file
+from wahwah.config.runconfig import table_key, validate_run_config
+from wahwah.control.landscape import grid_axes, landscape, make_panel
+from wahwah.control.optima import optimum_row
+from wahwah.io import write_table
+from wahwah.physics.device import TRANSMONS, Device, resolve
+from wahwah.physics.pulses import THETAS
+from wahwah.report.device_summary import device_summary
+
+DEFAULT_GRID = 21  # A_m x f_m points of `design` (the workflow's Fig. S3 grid is 41 x 41)
+
+
+def _read_merged(files: list[str]) -> dict:
+    """The YAML files deep-merged in order (later ones win; mappings merge, lists are replaced)."""
+    merged: dict = {}
+    for path in files:
+        merged = deep_merge(merged, load_yaml(path, "config file"))
+    return merged
+
+
+def speed_limit_ns(delta_MHz: float) -> float:
+    """2 pi / |delta| in ns for delta / 2pi in MHz."""
+    return 1e3 / abs(delta_MHz) if delta_MHz else float("inf")
+
+
+# --- check ------------------------------------------------------------------------------------
+
+
+def cmd_check(args) -> int:
+    """Validate run config files (and their device) exactly as workflow/rules/common.smk does."""
+    try:
+        run, device = validate_run_config(_read_merged(args.configs), args.configs)
+    except ConfigError as exc:
+        print(f"invalid configuration: {exc}", file=sys.stderr)
+        return 1
+    times = ", ".join(f"{float(t):g}" for t in run["gate_times_ns"])
+    print(f"OK: {device['name']}, bias points {', '.join(map(str, run['bias_points']))}, gate times {times} ns")
+    return 0
+
+
+# --- device -----------------------------------------------------------------------------------
+
+
+def describe(device: Device) -> str:
+    """Frequencies (GHz), delta (MHz), speed limit (ns) and drive couplings of a resolved device."""
+    s = device_summary(device, levels=3)  # levels 0, 1, 2: lambda_1 and lambda_2
+    delta = s["delta_MHz"]
+    lines = [f"{s['name']}, bias point {s['bias_point']}"]
+    for name in TRANSMONS:
+        t = s["transmons"][name]
+        lines.append(f"  {name}: f01 = {t['f01_GHz']:.4f} GHz, f12 = {t['f12_GHz']:.4f} GHz "
+                     f"(anharmonicity {t['anharmonicity_MHz']:.1f} MHz)")
+    lines.append(f"  delta/2pi = f12_b - f01_a = {delta:+.1f} MHz; speed limit 2pi/|delta| = "
+                 f"{speed_limit_ns(delta):.2f} ns")
+    lines.append("  couplings (lambda_1, lambda_2) of each drive:")
+    for drive in TRANSMONS:
+        d = s["drives"][drive]
+        parts = ", ".join(f"{k}: ({d['couplings'][k][0]:.3g}, {d['couplings'][k][1]:.3g})" for k in TRANSMONS)
+        lines.append(f"    drive {drive} (carrier {d['carrier_GHz']:.4f} GHz): {parts}")
+    return "\n".join(lines)
+
+
+def cmd_device(args) -> int:
+    try:
+        raw = load_device_file(args.device)
+        points = [args.bias_point] if args.bias_point is not None else sorted(int(k) for k in raw["bias_points"])
+        devices = [resolve(raw, b, args.device) for b in points]
+    except ConfigError as exc:
+        print(f"invalid device: {exc}", file=sys.stderr)
+        return 1
+    print("\n".join(describe(d) for d in devices))
+    return 0
+
+
+# --- design -----------------------------------------------------------------------------------
+
+# Settings the command line sets, for error messages: key path -> option.
+CLI_KEYS = {("bias_points",): "--bias-point", ("gate_times_ns",): "--tg", ("numerics", "levels"): "--levels",
+            ("landscape", "n_Am"): "--grid", ("landscape", "n_fm"): "--grid"}
+
+
+def design_settings(args) -> tuple[dict, Device]:
+    """(schema-validated run settings, resolved device) of a `design` call.
+
+    A minimal run config (the device, one bias point and gate time, no Table S3 rows)
+    with the --config files merged on top, validated against the run-config schema, so
+    that every setting not given takes the schema default (= config/config.yaml). Only
+    the schema is checked: the workflow's stage cross-checks do not concern one panel.
+    """
+    files = list(args.config or [])
+    cfg = deep_merge({"pulses": {"table": []}, "calibration": {}, "numerics": {}, "stroboscopic": {}},
+                     _read_merged(files))
+    cfg.update(device=args.device, bias_points=[args.bias_point], gate_times_ns=[args.tg])
+    if args.levels is not None:
+        cfg["numerics"] = {**cfg["numerics"], "levels": args.levels}
+    cfg["landscape"] = {**cfg.get("landscape", {}), "n_Am": args.grid, "n_fm": args.grid}
+
+    def where(parts: list) -> str:
+        for key, option in CLI_KEYS.items():
+            if tuple(parts[: len(key)]) == key:
+                return f"command line ({option})"
+        return file_setting(parts, files, "<schema defaults>")
+
+    run = validate(cfg, "config", "<schema defaults>", locate=where)
+    land = run["landscape"]
+    k = -land["Am_min"] * (land["n_Am"] - 1) / (land["Am_max"] - land["Am_min"])
+    if abs(k - round(k)) > 1e-9:
+        raise ConfigError(f"command line (--grid): key 'landscape.n_Am': {args.grid} points from A_m = {land['Am_min']} to "
+                          f"{land['Am_max']} miss A_m = 0 (the DRAG column); allowed: e.g. an odd number on [-1, 1]")
+    raw = load_device_file(args.device, run["device_overrides"], where(["device_overrides"]))
+    return run, resolve(raw, args.bias_point, args.device)
+
+
+def _fmt(value, spec: str = ".4g") -> str:
+    try:
+        return "-" if value is None or not np.isfinite(value) else format(value, spec)
+    except TypeError:
+        return str(value)
+
+
+def design_table(row: dict, grid: dict, Am: np.ndarray) -> str:
+    """Wah-Wah optimum beside DRAG (and Table S3's pulse when the config lists one)."""
+    zero = int(np.argmin(np.abs(Am)))
+    columns = {"Wah-Wah": [row["Am_opt"], row["fm_MHz_opt"], row["beta_ns_opt"], row["A_theta_MHz_opt"],
+                           row["max_P2b_opt"], row["gate_error_opt"]],
+               "DRAG": [0.0, None, row["beta_ns_drag"], grid["A_theta_MHz"][zero, 0], row["max_P2b_drag"],
+                        row["gate_error_drag"]]}
+    if np.isfinite(row["Am_paper"]):
+        columns["Table S3"] = [row["Am_paper"], row["fm_MHz_paper"], row["beta_ns_paper"],
+                               row["A_theta_MHz_paper"], row["max_P2b_paper"], row["gate_error_paper"]]
+    labels = ["A_m", "f_m (MHz)", "beta (ns)", "A_theta (MHz)", "max_phi P2b", "gate error"]
+    specs = [".4f", ".3f", ".4f", ".3f", ".3e", ".3e"]
+    lines = [f"  {'':<15}" + "".join(f"{name:>13}" for name in columns)]
+    for i, (label, spec) in enumerate(zip(labels, specs)):
+        lines.append(f"  {label:<15}" + "".join(f"{_fmt(col[i], spec):>13}" for col in columns.values()))
+    return "\n".join(lines)
+
+
+def cmd_design(args) -> int:
+    try:
+        run, device = design_settings(args)
+    except ConfigError as exc:
+        print(f"invalid configuration: {exc}", file=sys.stderr)
+        return 1
+    land = run["landscape"]
+    panel = make_panel(device, args.tg, args.theta, run["pulses"], run["numerics"], land)
+    Am, fm = grid_axes(land)
+    delta = device.delta_MHz()
+    print(f"{device.name}, bias point {args.bias_point}: delta/2pi = {delta:+.1f} MHz, "
+          f"2pi/|delta| = {speed_limit_ns(delta):.2f} ns; t_g = {args.tg:g} ns, theta = {args.theta}, "
+          f"{run['numerics']['levels']} levels")
+    print(f"  grid {len(Am)} x {len(fm)}: A_m {Am[0]:g} .. {Am[-1]:g}, f_m {fm[0]:g} .. {fm[-1]:g} MHz; "
+          f"{land['n_pulses']} pulses, t_b = {land['buffer_ns']:g} ns, {land['n_phases']} phases")
+    start = time.perf_counter()
+    grid = landscape(panel, Am, fm)
+    t_grid = time.perf_counter() - start
+    paper = {table_key(r): r for r in run["pulses"]["table"]}.get(
+        (args.bias_point, float(args.tg), "qa", "wahwah", args.theta))
+    keys = {"bias_point": args.bias_point, "tg_ns": float(args.tg), "theta": args.theta}
+    row = optimum_row(panel, keys, Am, fm, grid, paper, land["optimiser_starts"], land["optimiser_max_evals"])
+    t_opt = time.perf_counter() - start - t_grid
+    print(design_table(row, grid, Am))
+    ratio = row["max_P2b_drag"] / row["max_P2b_opt"] if row["max_P2b_opt"] > 0 else float("inf")
+    print(f"  Wah-Wah / DRAG leakage: 1/{ratio:.3g}; gate-error cap {row['gate_error_cap']:.3g}; "
+          f"landscape {int(grid['valid'].sum())}/{grid['valid'].size} valid points in {t_grid:.1f} s, "
+          f"optimiser ({land['optimiser_starts']} valley start(s){' + Table S3' if paper else ''}) {t_opt:.1f} s")
+    if args.csv:
+        write_table(args.csv, pd.DataFrame([row]),
+                    {**keys, "device": args.device, "device_name": device.name, "landscape": land,
+                     "pulses": {k: v for k, v in run["pulses"].items() if k != "table"},
+                     "numerics": run["numerics"], "config": list(args.config or [])})
+        print(f"  wrote {args.csv}")
+    return 0
+
+
+# --- parser -----------------------------------------------------------------------------------
+
+
+def _grid_size(text: str) -> int:
+    n = int(text)
+    if n < 3:
+        raise argparse.ArgumentTypeError("must be >= 3")
+    return n
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="wahwah",
+        description="DRAG and Wah-Wah control of two frequency-crowded transmons (Vesterinen et al. 2014). "
+                    "Frequencies f = omega/2pi; relative paths as in the workflow (run from the repository root).")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser(
+        "design",
+        help="optimise the Wah-Wah Q_a pulse at one bias point and gate time; compare with DRAG",
+        description="Compute the leakage landscape max_phi P2b over (A_m, f_m) with A_theta and beta calibrated "
+                    "at every point, refine its deepest valleys by Nelder-Mead (the workflow's landscape and "
+                    "landscape_optimum steps) and print the best Wah-Wah pulse beside DRAG (A_m = 0). Landscape "
+                    "settings (phases, pulses, buffer, optimiser) are the run-config schema defaults, i.e. those "
+                    "of config/config.yaml, unless --config gives others.")
+    p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
+    p.add_argument("--bias-point", type=int, required=True, metavar="N", help="bias point of the device file")
+    p.add_argument("--tg", type=float, required=True, metavar="NS", help="gate time t_g (ns)")
+    p.add_argument("--theta", choices=list(THETAS), required=True, help="rotation angle of the Q_a pulse")
+    p.add_argument("--levels", type=int, default=None, metavar="D",
+                   help="levels per transmon, 3-8 (default: numerics.levels of --config, else 4)")
+    p.add_argument("--grid", type=_grid_size, default=DEFAULT_GRID, metavar="N",
+                   help="A_m and f_m grid points each; odd, so that A_m = 0 is on the grid (default: %(default)s; the workflow: 41)")
+    p.add_argument("--config", action="append", metavar="CONFIG.yaml",
+                   help="run config file(s) whose landscape, pulses (sigma, edge offset, Table S3 rows), numerics "
+                        "and device_overrides to use; repeat to deep-merge several (later wins)")
+    p.add_argument("--csv", metavar="OUT.csv",
+                   help="write the optimum as one row of the optima table (results/tables/wahwah_optima.csv "
+                        "columns) and its settings to OUT.csv.json")
+    p.set_defaults(func=cmd_design)
+
+    p = sub.add_parser(
+        "check",
+        help="validate run config files and their device file as the workflow does; runs nothing",
+        description="Deep-merge the files in order (as snakemake --configfile does: mappings merge, lists are "
+                    "replaced), then validate them and the device file they name with the workflow's checks. "
+                    "Prints OK or the error naming file and key (exit status 1). Nothing is run or written.")
+    p.add_argument("configs", nargs="+", metavar="CONFIG.yaml",
+                   help="run config files, lowest precedence first (typically config/config.yaml first)")
+    p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser(
+        "device",
+        help="print a device's frequencies (GHz), delta (MHz), speed limit (ns) and couplings",
+        description="For each bias point: f01 and f12 of both transmons (GHz), delta/2pi = f12_b - f01_a (MHz), "
+                    "the speed limit 2pi/|delta| (ns) and the couplings lambda_1, lambda_2 of each drive carrier "
+                    "to each transmon (relative; a drive without a table takes the Rabi ratios).")
+    p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
+    p.add_argument("--bias-point", type=int, default=None, metavar="N", help="only this bias point (default: all of them)")
+    p.set_defaults(func=cmd_device)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

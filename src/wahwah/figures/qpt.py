@@ -1,0 +1,79 @@
+"""Figures of the tomography stage: ``fig4`` (F_gate), ``figS5`` (F1, F2) and ``qpt_ptm`` (transfer matrices).
+
+Markers: the paper's estimator (unweighted least squares through the simulated readout);
+open markers: the CPTP fit; lines: the exact process of the engine; grey: the supplement's
+true-idling model with T1 and the simulated Ramsey T_phi.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+STYLE = {("true_idle", "none"): ("true idling", "#1f77b4", "o"),
+         ("drag_rb", None): ("$Q_a$ DRAG RB", "#d62728", "v"),
+         ("wahwah_rb", "paper"): ("$Q_a$ Wah-Wah RB (Table S3)", "#2ca02c", "s"),
+         ("wahwah_rb", "optimised"): ("$Q_a$ Wah-Wah RB (optimised)", "#9467bd", "D")}
+
+
+def _style(scenario: str, parameters: str):
+    return STYLE.get((scenario, parameters)) or STYLE[(scenario, None)]
+
+
+def plot_fidelities(table: pd.DataFrame, quantities: list[str]):
+    """One column per t_g, one row per quantity, against t_i (us)."""
+    tgs = sorted(table.tg_ns.unique())
+    fig, axes = plt.subplots(len(quantities), len(tgs), figsize=(3.6 * len(tgs), 3.0 * len(quantities)),
+                             squeeze=False, sharex=True)
+    for j, tg in enumerate(tgs):
+        at = table[np.isclose(table.tg_ns, tg)]
+        for i, q in enumerate(quantities):
+            ax = axes[i, j]
+            model = at[(at.scenario == "true_idle") & (at.estimator == "exact")].sort_values("t_idle_ns")
+            ax.plot(model.t_idle_ns / 1e3, model[f"{q}_model"], color="0.5", lw=1.2, label="model (true idling)")
+            for (scenario, params), grp in at.groupby(["scenario", "parameters"], sort=False):
+                label, color, marker = _style(scenario, params)
+                ex = grp[grp.estimator == "exact"].sort_values("t_idle_ns")
+                ax.plot(ex.t_idle_ns / 1e3, ex[q], color=color, lw=0.8)
+                ls = grp[grp.estimator == "lsq"].sort_values("t_idle_ns")
+                yerr = None
+                if q == "F_gate":
+                    yerr = np.vstack([ls[q] - ls.F_gate_ci_low, ls.F_gate_ci_high - ls[q]]).clip(min=0)
+                ax.errorbar(ls.t_idle_ns / 1e3, ls[q], yerr=yerr, ls="none", marker=marker, ms=3.5, color=color,
+                            capsize=1.5, lw=0.7, label=label)
+                cp = grp[grp.estimator == "cptp"].sort_values("t_idle_ns")
+                ax.plot(cp.t_idle_ns / 1e3, cp[q], ls="none", marker=marker, ms=5, mfc="none", color=color, mew=0.6)
+            ax.set_ylabel({"F_gate": r"$F_\mathrm{gate}$", "F1": "$F_1$", "F2": "$F_2$"}[q])
+            ax.set_title(f"$t_g$ = {tg:g} ns", fontsize=8, loc="left")
+            if i == len(quantities) - 1:
+                ax.set_xlabel(r"idle time $t_i$ ($\mu$s)")
+    axes[0, 0].legend(frameon=False, fontsize=6)
+    fig.tight_layout()
+    return fig
+
+
+def ptm_frame(ptm: pd.DataFrame, t_idle_ns: float) -> pd.DataFrame:
+    """The transfer matrices the heat maps show: every scenario's lsq and exact R at ``t_idle_ns`` (shortest t_g)."""
+    tg = ptm.tg_ns.min()
+    sel = ptm[np.isclose(ptm.tg_ns, tg) & np.isclose(ptm.t_idle_ns, t_idle_ns) & ptm.estimator.isin(["lsq", "exact"])]
+    return sel.reset_index(drop=True)
+
+
+def plot_ptm(sel: pd.DataFrame):
+    """Heat maps of R_pq (9 x 4): rows the scenarios, columns lsq and exact."""
+    cases = sel.drop_duplicates(["scenario", "parameters"])[["scenario", "parameters"]].values.tolist()
+    fig, axes = plt.subplots(len(cases), 2, figsize=(5.0, 2.9 * len(cases)), squeeze=False)
+    for i, (scenario, params) in enumerate(cases):
+        for j, est in enumerate(("lsq", "exact")):
+            d = sel[(sel.scenario == scenario) & (sel.parameters == params) & (sel.estimator == est)]
+            r = np.zeros((9, 4))
+            r[d.p.values - 1, d.q.values - 1] = d.value.values
+            ax = axes[i, j]
+            im = ax.imshow(r, cmap="RdBu_r", vmin=-1, vmax=1, aspect="auto")
+            ax.set_xticks(range(4), [f"$P^{{(2)}}_{q}$" for q in range(1, 5)], fontsize=6)
+            ax.set_yticks(range(9), [f"$P^{{(3)}}_{p}$" for p in range(1, 10)], fontsize=6)
+            ax.set_title(f"{_style(scenario, params)[0]}: {est}", fontsize=7)
+    fig.colorbar(im, ax=axes, shrink=0.6, label=r"$R_{pq}$")
+    fig.suptitle(f"$t_g$ = {sel.tg_ns.iloc[0]:g} ns, $t_i$ = {sel.t_idle_ns.iloc[0] / 1e3:g} $\\mu$s", fontsize=8)
+    return fig

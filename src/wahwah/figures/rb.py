@@ -1,0 +1,194 @@
+"""Figures of the RB stage: ``fig3`` (t_g = 16 ns), ``figS4`` (20 and 24 ns) and ``rb_decays``.
+
+EPS against t_s with 95 % bootstrap intervals (the fit model each point's ``selected``
+says), the linear fits over the first points of standard RB, and the fidelity decays with
+the paper's two fits and the amplitude-free fit. Filled markers: the Pauli set the
+experiment used; open markers: the corrected set.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+NAMES = {"qa": r"$Q_a$", "qb": r"$Q_b$"}
+# (target, mode, target envelope/parameters, other envelope/parameters) -> label, colour, marker
+SERIES = {
+    "qb": [(("standard", "drag", "none", "none"), "no $Q_a$ pulses", "#1f77b4", "o"),
+           (("alternating", "drag", "drag", None), "alternating, $Q_a$ DRAG", "#d62728", "v"),
+           (("alternating", "drag", "wahwah", "paper"), "alternating, $Q_a$ Wah-Wah (Table S3)", "#2ca02c", "s"),
+           (("alternating", "drag", "wahwah", "optimised"), "alternating, $Q_a$ Wah-Wah (optimised)", "#9467bd", "D")],
+    "qa": [(("standard", "drag", "none", "none"), "DRAG", "#1f77b4", "o"),
+           (("standard", "wahwah:paper", "none", "none"), "Wah-Wah (Table S3)", "#2ca02c", "s"),
+           (("standard", "wahwah:optimised", "none", "none"), "Wah-Wah (optimised)", "#9467bd", "D"),
+           (("alternating", "drag", "drag", None), "DRAG, alternating with $Q_b$ DRAG", "#ff7f0e", "v"),
+           (("alternating", "wahwah:optimised", "drag", None), "Wah-Wah (opt.), alternating", "#8c564b", "^")],
+}
+
+
+def _select(eps: pd.DataFrame, target: str, spec: tuple) -> pd.DataFrame:
+    mode, env, other, other_params = spec
+    env, _, params = env.partition(":")
+    sel = eps[(eps.target == target) & (eps["mode"] == mode) & (eps.target_envelope == env)
+              & (eps.other_envelope == other)]
+    if params:
+        sel = sel[sel.target_parameters == params]
+    if other_params:
+        sel = sel[sel.other_parameters == other_params]
+    return sel.sort_values("ts_ns") if "ts_ns" in sel else sel
+
+
+def series_frame(eps: pd.DataFrame, tg_ns: float) -> pd.DataFrame:
+    """The selected-model EPS of every plotted series at ``tg_ns`` (tidy, with its label)."""
+    rows = []
+    for target, specs in SERIES.items():
+        for spec, label, _, _ in specs:
+            sel = _select(eps[eps.selected & np.isclose(eps.tg_ns, tg_ns)], target, spec)
+            rows.append(sel.assign(series=label))
+    return pd.concat(rows, ignore_index=True)
+
+
+def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_ns: float, sets: list[str]):
+    for spec, label, color, marker in SERIES[target]:
+        for k, pauli in enumerate(sets):
+            sel = _select(eps[eps.selected & np.isclose(eps.tg_ns, tg_ns) & (eps.pauli_set == pauli)], target, spec)
+            if sel.empty:
+                continue
+            err = np.vstack([sel.eps - sel.eps_ci_low, sel.eps_ci_high - sel.eps]).clip(min=0)
+            ax.errorbar(sel.ts_ns + 0.8 * k, 100 * sel.eps, yerr=100 * err, ls="none", marker=marker, ms=3.5,
+                        color=color, mfc=color if k == 0 else "white", capsize=1.5, lw=0.8,
+                        label=label if k == 0 else None)
+            if spec[0] == "standard" and k == 0:
+                fit = _select(extrapolation[np.isclose(extrapolation.tg_ns, tg_ns)
+                                            & (extrapolation.pauli_set == pauli)], target, spec)
+                if not fit.empty:
+                    r = fit.iloc[0]
+                    t = np.linspace(0, sel.ts_ns.max(), 50)
+                    ax.plot(t, 100 * (r.intercept + r.slope_per_ns * t), color=color, lw=0.8, ls="--")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel(r"step time $t_s$ (ns)")
+    ax.set_ylabel(f"{NAMES[target]} error per step (%)")
+    low, high = ax.get_ylim()
+    if target == "qb" and high > 5:  # DRAG's leakage: a log axis keeps the baselines readable
+        ax.set_yscale("log")
+        ax.set_ylim(0.1, high)
+    ax.legend(frameon=False, fontsize=6)
+
+
+def plot_eps(eps: pd.DataFrame, extrapolation: pd.DataFrame, gate_times: list[float], sets: list[str]):
+    """One column per gate time: Q_b (top) and Q_a (bottom) EPS against t_s."""
+    fig, axes = plt.subplots(2, len(gate_times), figsize=(4.2 * len(gate_times), 6.0), squeeze=False)
+    for j, tg in enumerate(gate_times):
+        for i, target in enumerate(("qb", "qa")):
+            _panel(axes[i, j], eps, extrapolation, target, tg, sets)
+            axes[i, j].set_title(f"({'bc'[i] if len(gate_times) == 1 else 'abcd'[2 * i + j]}) {NAMES[target]}, "
+                                 f"$t_g$ = {tg:g} ns", fontsize=8, loc="left")
+    fig.tight_layout()
+    return fig
+
+
+DECAY_CASES = [("qb", ("standard", "drag", "none", "none")), ("qb", ("alternating", "drag", "drag", None)),
+               ("qb", ("alternating", "drag", "wahwah", "optimised"))]
+
+
+def decay_frame(decays: pd.DataFrame, tg_ns: float, pauli_set: str) -> pd.DataFrame:
+    """The decays ``rb_decays`` shows: the shortest t_s of each case at ``tg_ns``."""
+    rows = []
+    base = decays[np.isclose(decays.tg_ns, tg_ns) & (decays.pauli_set == pauli_set)]
+    for target, spec in DECAY_CASES:
+        sel = _select(base, target, spec)
+        rows.append(sel[np.isclose(sel.ts_ns, sel.ts_ns.min())])
+    return pd.concat(rows, ignore_index=True)
+
+
+def plot_decays(decays: pd.DataFrame, eps: pd.DataFrame):
+    """F-bar(N) with the standard, leakage and amplitude-free fits; A = 1/3 marked."""
+    fig, axes = plt.subplots(1, len(DECAY_CASES), figsize=(11, 3.3), sharey=True)
+    styles = {"standard": ("--", "#1f77b4"), "leakage": ("-.", "#d62728"),
+              "standard_spam": (":", "#2ca02c"), "leakage_spam": (":", "#9467bd")}
+    for ax, (target, spec) in zip(axes, DECAY_CASES):
+        d = _select(decays, target, spec)
+        ax.errorbar(d.n_pi2, d.fidelity_mean, yerr=d.fidelity_sem, ls="none", marker="o", ms=2.5, color="k", lw=0.6)
+        fits = eps[(eps.target == target) & (eps["mode"] == spec[0]) & (eps.other_envelope == spec[2])
+                   & np.isclose(eps.ts_ns, d.ts_ns.iloc[0]) & np.isclose(eps.tg_ns, d.tg_ns.iloc[0])
+                   & (eps.pauli_set == d.pauli_set.iloc[0])]
+        if spec[3]:
+            fits = fits[fits.other_parameters == spec[3]]
+        n = np.linspace(0, d.n_pi2.max(), 200)
+        for _, r in fits.iterrows():
+            ls, color = styles[r.model]
+            curve = r.B * np.exp(-r.alpha * n) + np.nan_to_num(r.C) * np.exp(-np.nan_to_num(r.gamma) * n) + r.A
+            ax.plot(n, curve, ls=ls, color=color, lw=1.6 if r.selected else 0.9,
+                    label=f"{r.model}: EPS {100 * r.eps:.2f} %, A {r.A:.2f}" + (" (used)" if r.selected else ""))
+        ax.axhline(1 / 3, color="0.6", lw=0.6, ls=":")
+        ax.set_title(f"{NAMES[target]}, {spec[0]}" + (f", $Q_a$ {spec[2]}" if spec[2] != "none" else "")
+                     + f", $t_s$ = {d.ts_ns.iloc[0]:g} ns", fontsize=8)
+        ax.set_xlabel(r"$N_{\pi/2}$")
+        ax.legend(frameon=False, fontsize=5.5)
+    axes[0].set_ylabel(r"$\overline{\mathcal{F}}$")
+    fig.tight_layout()
+    return fig
+
+
+VARIANTS = {"full": ("full model", "#1f77b4"), "coherent": ("decoherence off (coherent errors)", "#ff7f0e"),
+            "decoherence_limit": ("ideal gates + decoherence (limit)", "#2ca02c")}
+
+
+def budget_label(r: pd.Series) -> str:
+    """A short name of a budget row's case."""
+    mine = r.target_envelope + ("" if r.target_envelope == "drag" else f" ({r.target_parameters})")
+    if r["mode"] == "standard":
+        return f"{NAMES[r.target]} {mine}"
+    other = r.other_envelope + ("" if r.other_envelope == "drag" else f" ({r.other_parameters})")
+    return f"{NAMES[r.target]} {mine}, alt. {other}"
+
+
+def plot_budget(budget: pd.DataFrame):
+    """EPS per case for the three variants (bars), at each case's shortest t_s."""
+    cases = budget.drop_duplicates(["target", "mode", "target_envelope", "target_parameters", "other_envelope",
+                                    "other_parameters"])
+    fig, ax = plt.subplots(figsize=(9, 3.6))
+    x = np.arange(len(cases))
+    for j, (variant, (label, color)) in enumerate(VARIANTS.items()):
+        vals = []
+        for _, c in cases.iterrows():
+            sel = budget[(budget.target == c.target) & (budget["mode"] == c["mode"])
+                         & (budget.target_envelope == c.target_envelope) & (budget.target_parameters == c.target_parameters)
+                         & (budget.other_envelope == c.other_envelope) & (budget.other_parameters == c.other_parameters)
+                         & (budget.variant == variant)]
+            vals.append(100 * sel.eps.iloc[0] if len(sel) else np.nan)
+        ax.bar(x + (j - 1) * 0.27, vals, width=0.27, color=color, label=label)
+    ax.set_xticks(x, [f"{budget_label(c)}\n$t_s$ = {c.ts_ns:g} ns" for _, c in cases.iterrows()], fontsize=6,
+                  rotation=20, ha="right")
+    ax.set_ylabel("error per step (%)")
+    ax.set_yscale("log")
+    ax.legend(frameon=False, fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def plot_noise(scan: pd.DataFrame, fit: dict):
+    """Q_b baseline EPS against the correlation time tau_c of its low-frequency noise, quasi-static at the right."""
+    fig, ax = plt.subplots(figsize=(4.8, 3.4))
+    finite = scan.dropna(subset=["tau_c_us"])
+    ok = finite.dropna(subset=["eps"])
+    err = np.vstack([ok.eps - ok.eps_ci_low, ok.eps_ci_high - ok.eps]).clip(min=0)
+    ax.errorbar(ok.tau_c_us, 100 * ok.eps, yerr=100 * err, marker="o", ms=3.5, lw=0.8, capsize=1.5,
+                label=r"correlated (telegraph ensemble), Table S2 kept")
+    qs = scan[scan.tau_c_us.isna()]
+    if len(qs) and np.isfinite(qs.eps.iloc[0]):
+        ax.axhline(100 * qs.eps.iloc[0], color="#9467bd", ls=":", lw=1,
+                   label=f"quasi-static: {100 * qs.eps.iloc[0]:.2f} %")
+    bad = finite[finite.eps.isna()]
+    if len(bad):
+        ax.axvspan(ax.get_xlim()[0], bad.tau_c_us.max(), color="0.9", label="no white part $\\geq 0$ fits Table S2")
+    ax.axhline(100 * fit["target_eps"], color="#d62728", lw=0.8, ls="--", label=f"measured {100 * fit['target_eps']:g} %")
+    ax.axvline(fit["qb"], color="#d62728", lw=0.8, label=f"fitted $\\tau_c$ = {fit['qb']:.3g} $\\mu$s")
+    ax.set_xscale("log")
+    ax.set_xlabel(r"correlation time $\tau_c$ ($\mu$s)")
+    ax.set_ylabel(f"$Q_b$ standard-RB EPS at $t_s$ = {scan.ts_ns.iloc[0]:g} ns (%)")
+    ax.legend(frameon=False, fontsize=6)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,107 @@
+# Process tomography of idling Q_b (Figs. 4, S5): simulation per t_g (all scenarios), readout and
+# inversion (least squares, CPTP, exact), tables, figures and scorecard rows.
+# Settings: config `qpt` (config/README.md, "Process tomography").
+
+QPT = RUN["qpt"]
+QPT_TG = [f"{float(t):g}" for t in QPT["gate_times_ns"]]
+
+
+rule qpt_simulate:
+    input:
+        correlation=NOISE_FIT,
+        gates=RB_GATES,
+        rb_gates="results/rb/gates/tg{tg}.csv",
+        pulses12="results/readout/pulses12.csv",
+        coupling=RB_COUPLING,
+        code=src("experiments/qpt"),
+    output:
+        "results/qpt/raw_tg{tg}.npz",
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        numerics=RUN["numerics"],
+        settings=DEC,
+        qpt=QPT,
+        rb=RB,
+    log:
+        "results/logs/qpt/simulate_tg{tg}.log",
+    benchmark:
+        "results/benchmarks/qpt_simulate_tg{tg}.tsv"
+    script:
+        "../scripts/qpt_simulate.py"
+
+
+rule qpt_analyse:
+    input:
+        raw="results/qpt/raw_tg{tg}.npz",
+        readout="results/tables/readout.csv",
+        t2="results/tables/t2.csv",
+        code=src("analysis/qpt", "physics/readout"),
+    output:
+        table="results/qpt/qpt_tg{tg}.csv",
+        ptm="results/qpt/ptm_tg{tg}.csv",
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        bias_point=RB["bias_point"],
+        qpt=QPT,
+    log:
+        "results/logs/qpt/analyse_tg{tg}.log",
+    benchmark:
+        "results/benchmarks/qpt_analyse_tg{tg}.tsv"
+    script:
+        "../scripts/qpt_analyse.py"
+
+
+rule qpt_tables:
+    input:
+        tables=expand("results/qpt/qpt_tg{tg}.csv", tg=QPT_TG),
+        ptm=expand("results/qpt/ptm_tg{tg}.csv", tg=QPT_TG),
+    output:
+        table="results/tables/qpt.csv",
+        ptm="results/qpt/ptm.csv",
+    log:
+        "results/logs/qpt/tables.log",
+    script:
+        "../scripts/qpt_tables.py"
+
+
+rule fig_qpt:
+    input:
+        table="results/tables/qpt.csv",
+        ptm="results/qpt/ptm.csv",
+        code=src("figures/qpt"),
+    output:
+        pdf="results/figures/{fig}.pdf",
+        png="results/figures/{fig}.png",
+        csv="results/figures/{fig}.csv",
+    wildcard_constraints:
+        fig="fig4|figS5|qpt_ptm",
+    params:
+        heatmap_t_idle_us=QPT["heatmap_t_idle_us"],
+    log:
+        "results/logs/figures/{fig}.log",
+    script:
+        "../scripts/fig_qpt.py"
+
+
+rule scorecard_qpt:
+    input:
+        table="results/tables/qpt.csv",
+        code=src("report/scorecard"),
+    output:
+        "results/tables/scorecard/qpt.csv",
+    log:
+        "results/logs/scorecard/qpt.log",
+    script:
+        "../scripts/scorecard_qpt.py"
+
+
+localrules:
+    fig_qpt,
+    qpt_tables,
+
+
+SCORECARD_PARTS.append("results/tables/scorecard/qpt.csv")
+ALL_TARGETS.extend(["results/tables/qpt.csv", "results/qpt/ptm.csv"])
+ALL_TARGETS.extend(expand("results/figures/{fig}.{ext}", fig=["fig4", "figS5", "qpt_ptm"], ext=["pdf", "png", "csv"]))
