@@ -8,9 +8,6 @@ RO_GATES = f"results/gates/bias{RO_BIAS}.csv"
 RO_PULSES12 = "results/readout/pulses12.csv"
 RO_TABLE = "results/tables/readout.csv"
 RO_TUNEUP = "results/readout/tuneup.csv"
-if float(RO["tg_ns"]) not in [float(t) for t in RUN["gate_times_ns"]]:
-    raise WorkflowError(f"invalid configuration: key 'readout.tg_ns': {RO['tg_ns']} is not one of "
-                        f"gate_times_ns {RUN['gate_times_ns']}")
 
 
 rule readout_pulses12:

@@ -94,7 +94,7 @@ def invert_cptp(voltages: np.ndarray, design: np.ndarray) -> tuple[np.ndarray, n
     partial = sum(k @ j @ k.T for k in keep)
     problem = cp.Problem(cp.Minimize(cp.sum_squares(design @ r - voltages.reshape(-1))),
                          [j >> 0, partial == np.eye(2)])
-    problem.solve(solver=cp.CLARABEL, tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10, max_iter=500)
+    problem.solve(solver=cp.CLARABEL, tol_gap_abs=1e-9, tol_gap_rel=1e-9, tol_feas=1e-9, max_iter=500)
     choi = np.asarray(j.value)
     return choi_transfer(choi), choi
 

@@ -71,6 +71,8 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
         fail(["decoherence", "idling", "t_max_us"], f"must not exceed decoherence.t_max_us = {dec['t_max_us']}")
     check_rb(cfg, counts, fail)
     check_qpt(cfg, fail)
+    if float(cfg["readout"]["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
+        fail(["readout", "tg_ns"], f"{cfg['readout']['tg_ns']} is not one of gate_times_ns {cfg['gate_times_ns']}")
     land = cfg["landscape"]
     if land["n_Am"] > 1:
         k = -land["Am_min"] * (land["n_Am"] - 1) / (land["Am_max"] - land["Am_min"])

@@ -185,7 +185,8 @@ def simulate_qpt(system: OpenSystem, pulses: QbPulses, t_idle_ns: np.ndarray, tr
             p = np.concatenate([p[:, : levels_out - 1], p[:, levels_out - 1:].sum(axis=1, keepdims=True)], axis=1)
             per_v.append(p.reshape(n_seq, n_prep, levels_out))
         pops.append(np.stack(per_v, axis=1))
-        rho = np.einsum("m,nmi->ni", system.weights["qb"], here[1].batch.v).reshape(n_seq, 4, d, d).swapaxes(-1, -2)
+        rho = np.einsum("m,nmi->ni", system.weights["qb"], here[1].batch.v).reshape(n_seq * 4, d, d).swapaxes(-1, -2)
+        rho = _undo_frame(rho, here[1].frame_b).reshape(n_seq, 4, d, d)
         outs.append(to_tomography_frame(rho, offset, tg + t_i))
     return {"t_idle_ns": times, "populations": np.stack(pops, axis=1), "channel_out": np.stack(outs, axis=1)}
 
@@ -208,6 +209,16 @@ def qpt_bases(levels: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
         y[i, j], y[j, i] = -1j * s, 1j * s
         p3 += [x, y]
     return [_embed(np.asarray(m, complex), levels) for m in p2], [_embed(m, levels) for m in p3]
+
+
+def _undo_frame(rho: np.ndarray, frame: np.ndarray) -> np.ndarray:
+    """The state the next pulses see: a frame f (later pulses get phase + f) acts as D(f)^dagger rho D(f).
+
+    D(f) = exp(i f n); this is where the virtual-Z compensation of the induced phases enters the exact process.
+    """
+    d = rho.shape[-1]
+    phase = np.exp(-1j * frame[:, None] * np.arange(d)[None, :])  # D(f)^dagger diagonal
+    return phase[:, :, None] * rho * phase.conj()[:, None, :]
 
 
 def exact_inputs(levels: int) -> np.ndarray:

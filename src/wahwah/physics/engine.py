@@ -24,7 +24,7 @@ from wahwah.physics import decoherence, model, propagate, pulses, superop
 from wahwah.cache import cached_arrays, source_digest
 from wahwah.physics.decoherence import (Noise, correlated_noise_from_table, ensemble, noise_from_table, nodes_needed,
                           telegraph_ensemble)
-from wahwah.physics.device import TRANSMONS, TWO_PI, Device
+from wahwah.physics.device import TRANSMONS, TWO_PI, Device, drive_line
 from wahwah.physics.model import driven_transmon
 from wahwah.physics.pulses import Shape
 from wahwah.physics.superop import (frame_phase_exponents, idle_superop, open_transmon, pulse_superop, to_own_frame,
@@ -224,21 +224,26 @@ def gate_superops(system: OpenSystem, shape: Shape, amplitude: float, carrier: s
 
 
 def ideal_gate_superops(system: OpenSystem, carrier: str, unitary: np.ndarray, tg_ns: float) -> GateSuperops:
-    """An ideal gate of ``carrier``: ``unitary`` (2 x 2, qubit subspace) halfway through t_g of free decay.
+    """An ideal gate of ``carrier``: ``unitary`` (2 x 2 on levels 0, 1, or d x d) halfway through t_g of free decay.
 
-    The carrier's transmon gets exp(L0 t_g/2) Ad(U) exp(L0 t_g/2) per member, the other one
-    free evolution exp(L0 t_g): the decoherence limit of a gate (no leakage, no crosstalk).
+    The carrier's transmon gets exp(L0 t_g/2) Ad(U) exp(L0 t_g/2) per member in the carrier's frame
+    (where U is meant: for a 1-2 carrier, levels 1 and 2 are degenerate there), taken to its own frame;
+    the other transmon free evolution exp(L0 t_g): the decoherence limit of a gate (no leakage, no crosstalk).
     """
     d = system.levels
     u = np.eye(d, dtype=complex)
-    u[:2, :2] = unitary
+    u[: len(unitary), : len(unitary)] = unitary
     ad = np.kron(u.conj(), u)  # vec(U rho U^dagger) = (U* kron U) vec(rho), column stacking
-    sops = {}
+    target = drive_line(carrier)
+    sops, offsets = {}, {}
     for k in TRANSMONS:
-        half = system.idle(k, tg_ns / 2)
-        sops[k] = half @ ad @ half if k == carrier else system.idle(k, tg_ns)
-    return GateSuperops(carrier, tg_ns, sops, {k: 0.0 for k in TRANSMONS}, {k: "" for k in TRANSMONS},
-                        {k: False for k in TRANSMONS})
+        offsets[k] = system.offset(k, carrier)
+        if k == target:
+            half = expm(system.open_transmon(k, carrier).l0 * (tg_ns / 2))
+            sops[k] = to_own_frame(half @ ad @ half, offsets[k], tg_ns)
+        else:
+            sops[k] = system.idle(k, tg_ns)
+    return GateSuperops(carrier, tg_ns, sops, offsets, {k: "" for k in TRANSMONS}, {k: False for k in TRANSMONS})
 
 
 class Register:

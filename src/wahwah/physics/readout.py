@@ -109,7 +109,7 @@ def dispersive_shifts(transmon: Transmon, res: Resonator, levels: int = LEVELS, 
     partial = g2 * np.arange(1, levels + 2) / (f_tr - bare)  # chi_{j,j+1}, j = 0..levels
     below = np.concatenate([[0.0], partial[:-1]])  # chi_{j-1,j}
     f_rj = bare + below[:levels] - partial[:levels]
-    return Dispersive(float(np.sqrt(g2)), bare * 1e-3, partial[:levels], f_rj - f_rj[0])
+    return Dispersive(float(np.sqrt(g2)), float(bare) * 1e-3, partial[:levels], f_rj - f_rj[0])
 
 
 def transmission(f_GHz, f_res_GHz, kappa_MHz: float):
@@ -131,14 +131,18 @@ def separation(beta: np.ndarray) -> float:
 
 
 def sigma_for_fidelity(beta: np.ndarray, fidelity: float) -> float:
-    """Per-shot, per-quadrature noise sigma giving single-shot fidelity ``fidelity`` in (0, 1)."""
-    if not 0.0 < fidelity < 1.0:
-        raise ValueError(f"single-shot fidelity {fidelity} must lie in (0, 1) for a finite, nonzero sigma")
+    """Per-shot, per-quadrature noise sigma giving single-shot fidelity ``fidelity`` in (0, 1] (1: sigma = 0)."""
+    if not 0.0 < fidelity <= 1.0:
+        raise ValueError(f"single-shot fidelity {fidelity} must lie in (0, 1]")
+    if fidelity == 1.0:
+        return 0.0
     return separation(beta) / (2.0 * np.sqrt(2.0) * float(erfinv(fidelity)))
 
 
 def threshold_fidelity(beta: np.ndarray, sigma: float) -> float:
     """1 - P(1|0) - P(0|1) of an optimal threshold along the |0>-|1> axis: erf(d / (2 sqrt(2) sigma))."""
+    if sigma == 0.0:
+        return 1.0 if separation(beta) > 0 else 0.0
     return float(erf(separation(beta) / (2.0 * np.sqrt(2.0) * sigma)))
 
 

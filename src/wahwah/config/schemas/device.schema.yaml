@@ -34,7 +34,7 @@ $defs:
           f_resonator_GHz: {$ref: "#/$defs/positive"}
           kappa_MHz: {$ref: "#/$defs/positive"}
           chi_MHz: {type: number}
-          single_shot_fidelity: {type: number, minimum: 0, maximum: 1}
+          single_shot_fidelity: {type: number, exclusiveMinimum: 0, maximum: 1}
   drive:
     type: object
     additionalProperties: false

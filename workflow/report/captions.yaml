@@ -1,0 +1,196 @@
+# Captions of the HTML report (`snakemake --report results/report.html`), read by
+# workflow/rules/report.smk. reStructuredText; {name} fields are filled from the run's
+# config (report.smk, CAPTION_VALUES), so the numbers follow the config that built the run.
+# Avoid "|" (an rst substitution) and unpaired "*" or "`" in the texts.
+#
+# figures: name -> label (paper figures: the paper's numbering; others are listed by name),
+# shows (a few words for the result list) and caption (2-4 sentences: what is shown, what was simulated, key numbers).
+# A figure of the workflow without an entry here still appears, with a generic caption;
+# tests/test_report.py asks for an entry for every figure the workflow declares.
+# figS3_panel: the extra Fig. S3 panels (figS3_bias<b>_tg<t>), with {bias} and {tg}.
+
+figures:
+  fig1:
+    label: Fig. 1
+    shows: levels; DRAG and Wah-Wah envelopes
+    caption: >-
+      **(a)** Level diagram of both transmons at bias point {strobe_bias}, from the resolved device
+      model (``results/device/bias{strobe_bias}.json``): Q_b's 1-2 transition sits
+      δ = ω12(b) − ω01(a) from the Q_a drive (δ/2π marked in the title). **(b)** DRAG and **(c)** Wah-Wah
+      π/2 envelopes, in-phase Ω_I and quadrature Ω_Q in MHz, of the calibrated t_g = {strobe_tg} ns
+      Q_a gates ({strobe_parameters} parameters: Table S3's A_m, f_m and β, A_θ calibrated). Nothing is
+      fitted here; δ and the speed limit 2π/δ are the scorecard's first rows.
+
+  fig2:
+    label: Fig. 2
+    shows: populations during four Q_a π pulses
+    caption: >-
+      Populations of every level of Q_a (top; DRAG dashed, Wah-Wah solid) and of Q_b (middle: under Q_a
+      DRAG; bottom: under Q_a Wah-Wah) during {strobe_pulses} back-to-back Q_a π pulses with phases
+      φ, 2φ, 3φ, 4φ, φ = {phase_pi}°, t_g = {strobe_tg} ns, t_b = {strobe_tb} ns, bias point {strobe_bias}.
+      Closed-system simulation of both transmons ({levels} levels each) sharing the feedline, so the
+      Q_a carrier also drives Q_b's 1-2 transition δ away; fourth-order Magnus propagation, step
+      {dt} ns. The paper's claims (DRAG leaks about half of Q_b's excited population to its level 2,
+      Wah-Wah returns it) are the scorecard rows citing Fig. 2.
+
+  fig3:
+    label: Fig. 3
+    shows: RB error per step vs step time, 16 ns
+    caption: >-
+      Randomized-benchmarking error per step (EPS) against the step time t_s = 2 (t_g + t_b) at
+      t_g = {rb_main_tg} ns: **(b)** Q_b alone and alternating with Q_a DRAG, Table S3 Wah-Wah or
+      optimised Wah-Wah pulses; **(c)** Q_a with DRAG and Wah-Wah pulses, standard and alternating.
+      Pulse-level open-system simulation (T1, white and low-frequency noise calibrated to Table S2,
+      virtual-Z compensation) of {rb_sequences} sequences ({rb_trains} trains × {rb_randomisations}
+      Pauli randomisations) spanning {rb_span} µs; EPS from the amplitude-free fits with 95 %
+      bootstrap intervals ({rb_bootstrap} resamples); dashed: straight-line extrapolation of standard
+      RB to t_s = 0. Q_b's minimal EPS ({rb_target_eps}) is consumed by the fit of its noise
+      correlation time (figure rb_noise) and is no prediction.
+
+  fig4:
+    label: Fig. 4
+    shows: tomography F_gate of idling Q_b
+    caption: >-
+      Gate fidelity F_gate of idling Q_b from process tomography against the idle time t_i
+      ({qpt_tidle} µs), while Q_a plays nothing (true idling) or back-to-back RB pulses (DRAG, Table S3
+      Wah-Wah, optimised Wah-Wah); one column per t_g ({qpt_tg} ns). Filled markers: the paper's
+      estimator, unweighted least squares through the simulated dispersive readout with calibrated β
+      ({qpt_shots} shots per setting and sequence, {qpt_sequences} Q_a sequences; bars: 95 % bootstrap);
+      open markers: the CPTP fit; lines: the engine's exact process; grey: the supplement's
+      true-idling model with T1 and the simulated Ramsey T_φ.
+
+  figS2:
+    label: Fig. S2
+    shows: populations during four Q_a π/2 pulses
+    caption: >-
+      As Fig. 2 with {strobe_pulses} Q_a π/2 pulses, phases φ, 2φ, 3φ, 4φ, φ = {phase_pi2}°
+      (t_g = {strobe_tg} ns, t_b = {strobe_tb} ns, bias point {strobe_bias}): Q_a's levels (top; DRAG
+      dashed, Wah-Wah solid) and Q_b's under Q_a DRAG (middle) and Wah-Wah (bottom). Same closed-system
+      simulation as Fig. 2; the final Q_b level-2 populations are the scorecard rows citing Fig. S2.
+
+  figS3:
+    label: Fig. S3
+    shows: leakage landscape, bias point 1, 16 ns
+    caption: >-
+      Leakage landscape max_φ P2b, Q_b's level-2 population after {ls_pulses} Q_a pulses with phases
+      φ, 2φ, … maximised over {ls_phases} phases, over the Wah-Wah modulation (A_m, ω_m/2π) for Q_a π
+      (left) and π/2 (right) pulses at bias point 1, t_g = 16 ns (the paper's panels b and d). Each of
+      the {ls_nAm} × {ls_nfm} grid points (A_m from {ls_Am_min} to {ls_Am_max}, f_m from {ls_fm_min} to
+      {ls_fm_max} MHz) is a Q_a pulse with A_θ and β calibrated; grey: invalid points; circles: Table
+      S3's manual optima; stars: the simulated optima (``results/tables/wahwah_optima.csv``, scorecard
+      rows citing Table S3; Fig. S3).
+
+  figS3_panel:
+    label: Fig. S3, bias {bias}, {tg} ns
+    shows: leakage landscape, bias point {bias}, {tg} ns
+    caption: >-
+      The Fig. S3 landscape max_φ P2b over (A_m, ω_m/2π) for Q_a π (left) and π/2 (right) pulses at
+      bias point {bias}, t_g = {tg} ns, a panel the paper does not show (its figure has bias point 1 at
+      16 ns). Same simulation as figS3: {ls_nAm} × {ls_nfm} calibrated pulses, {ls_pulses} pulses,
+      {ls_phases} phases; circles: Table S3's optima where it lists this (bias point, t_g); stars: the
+      simulated optima.
+
+  figS4:
+    label: Fig. S4
+    shows: RB error per step vs step time, longer t_g
+    caption: >-
+      As Fig. 3 at the longer gate times t_g = {rb_s4_tg} ns (one column each): EPS of Q_b (top) and
+      Q_a (bottom) against t_s for standard and alternating RB, with 95 % bootstrap intervals and the
+      straight-line extrapolation of standard RB. Same simulation and fits as Fig. 3 ({rb_sequences}
+      sequences per case); t_g |δ|/2π at these gate times is a scorecard row (Fig. S4 caption).
+
+  figS5:
+    label: Fig. S5
+    shows: tomography F1, F2 of idling Q_b
+    caption: >-
+      The tomography of Fig. 4 read as F1 (population preservation, top) and F2 (coherence, bottom) of
+      idling Q_b against t_i ({qpt_tidle} µs), one column per t_g ({qpt_tg} ns), for true idling and Q_a
+      RB pulses. Markers: least-squares estimate through the simulated readout; open markers: CPTP fit;
+      lines: exact process; grey: the supplement's model F1 = (1 + exp(−t/T1))/2,
+      F2 = exp(−t/2T1) exp(−t²/T_φ²).
+
+  coherence:
+    shows: simulated T2 against Table S2
+    caption: >-
+      Simulated Ramsey and echo signals P1(φ) − P1(φ+π) of Q_a (top) and Q_b (bottom),
+      {coh_points} free times each, with their fits; the titles give the fitted T2 beside Table S2's.
+      The noise model (T1, white dephasing and a low-frequency ensemble; Q_a {tau_qa}, Q_b {tau_qb}) is
+      calibrated to Table S2, so agreement here checks the calibration and the fit, not a prediction.
+
+  virtual_z:
+    shows: induced spectator phases; coupling scan
+    caption: >-
+      Phase induced on the spectator by n = 0 … {vz_nmax} driven pulses inside an echo (x-axis pulses
+      o, y-axis x), for Q_b under Q_a Wah-Wah and DRAG pulses (left) and Q_a under Q_b DRAG pulses
+      (middle); the slopes are the virtual-Z phases per pulse (paper: 8.2°, 38°, 2.5°, 9.3°; scorecard).
+      Right: Q_a's phase per Q_b DRAG π against the unmeasured coupling λ1 of the ω01(b) drive to Q_a
+      ({vz_scan_points} values), with the derived and the fitted λ1 (the one reproducing 9.3°).
+
+  idle_model:
+    shows: simulated F1, F2, F_gate vs the supplement's model
+    caption: >-
+      True idling of {idle_transmon}: simulated F1, F2 and F_gate (points, {idle_points} idle times up
+      to {idle_tmax} µs) against the supplement's analytic model (lines) with T1 and T_φ. It checks the
+      open-system engine against the model that Figs. 4 and S5 are compared with.
+
+  speed_limit:
+    shows: DRAG vs optimised Wah-Wah leakage vs t_g
+    caption: >-
+      Leakage max_φ P2b after four Q_a pulses against t_g ({gate_times} ns) for DRAG (dashed) and the
+      optimised Wah-Wah pulse (solid) at each bias point ({bias_points}), π and π/2 pulses; dotted: the
+      speed limit 2π/δ of each bias point. From the optimiser's table ``results/tables/wahwah_optima.csv``:
+      where Wah-Wah cancels the leakage that DRAG cannot below the speed limit.
+
+  rb_decays:
+    shows: fidelity decays behind Fig. 3 and their fits
+    caption: >-
+      The fidelity decays behind Fig. 3 (t_g = {rb_main_tg} ns, shortest t_s of each case): Q_b
+      standard RB, alternating with Q_a DRAG and alternating with the optimised Wah-Wah. Mean and SEM
+      over {rb_sequences} sequences with the paper's standard and leakage fits and their amplitude-free
+      forms (thick: the one used for the EPS); dotted: the leakage asymptote A = 1/3.
+
+  rb_budget:
+    shows: EPS with decoherence off / ideal gates
+    caption: >-
+      Error budget of every RB case at its shortest t_s (t_g = {rb_main_tg} ns), log scale: EPS of the
+      full model, with decoherence off (coherent errors only: leakage, induced phases, calibration)
+      and with ideal gates plus decoherence (the decoherence limit). It shows which RB numbers
+      leakage sets and which the Table S2 coherence sets.
+
+  rb_noise:
+    shows: Q_b EPS vs τ_c; the fitted τ_c
+    caption: >-
+      Q_b's standard-RB EPS (DRAG, t_g = {rb_main_tg} ns, shortest t_s) against the correlation time τ_c
+      of its low-frequency noise ({rb_noise_taus} µs, and quasi-static), Table S2's T2 kept at every
+      τ_c. The fitted τ_c is where the EPS equals the measured {rb_target_eps} (Fig. 3b); that
+      measurement is consumed by the fit and marked so in the scorecard.
+
+  tuneup:
+    shows: tune-up staircase through the readout
+    caption: >-
+      The supplement's pulse tune-up staircase read out through the simulated dispersive measurement
+      ({ro_shots} shots per pulse pair): ⟨V_I⟩, ⟨V_Q⟩ and the deviation along the staircase axis for the
+      Q_a and Q_b 0-1 and 1-2 pulses (t_g = {ro_tg} ns, bias point {ro_bias}), calibrated and with A_θ
+      or β mis-set by ±{ro_fraction_pct} %. Grey: the ideal staircase; the β variants move the staircase
+      far less than the A_θ variants do.
+
+  qpt_ptm:
+    shows: tomography R_pq heat maps
+    caption: >-
+      Transfer matrices R_pq (9 × 4: qubit inputs to qutrit outputs in the Pauli-like bases) of idling
+      Q_b at t_i = {qpt_heatmap} µs and the shortest t_g for every scenario (rows): the paper's
+      least-squares estimate (left) beside the engine's exact process (right), colour scale −1 to 1.
+
+tables:
+  scorecard: {holds: every number the paper quotes beside the simulated one}
+  gates: {holds: calibrated A_θ, β, gate error and leakage of every gate}
+  wahwah_optima: {holds: optimised Wah-Wah pulses beside Table S3's}
+  t2: {holds: simulated Ramsey and echo T2 against Table S2}
+  virtual_z: {holds: induced spectator phases per pulse}
+  rb_eps: {holds: RB error per step of every case and fit}
+  rb_extrapolation: {holds: EPS(t_s) straight-line fits and intercepts}
+  rb_gates: {holds: the RB gate set with its virtual-Z phases}
+  rb_operating_points: {holds: Wah-Wah RB operating-point candidates}
+  rb_budget: {holds: RB error budget (full / coherent / decoherence limit)}
+  readout: {holds: dispersive readout and β calibration}
+  qpt: {holds: tomography fidelities F_gate, F1, F2, P_leak}
