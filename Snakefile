@@ -16,7 +16,9 @@ include: "workflow/rules/leakage.smk"
 include: "workflow/rules/rb.smk"
 include: "workflow/rules/readout.smk"
 include: "workflow/rules/qpt.smk"
+include: "workflow/rules/speed_map.smk"
 include: "workflow/rules/scorecard.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

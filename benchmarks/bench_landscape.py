@@ -1,10 +1,11 @@
-"""Benchmark of the Fig. S3 landscapes: seconds per calibrated grid point, and the default set's wall time.
+"""Benchmark of the Fig. S3 landscapes: ms per calibrated grid point, and the default set's wall time.
 
     OMP_NUM_THREADS=1 PYTHONPATH=src python benchmarks/bench_landscape.py [--repeat 5] [--workflow]
 
 Per point: one panel of the default grid (41 x 41, 200 phases; bias point 1, t_g = 16 ns,
 theta = pi by default) on one core, ``--repeat`` times; the median of panel time over
-calibrated (valid) points is reported. ``--workflow`` then rebuilds every landscape panel
+calibrated (valid) points is reported, wall clock and CPU time (the process's own, which
+other jobs on a busy machine inflate less). ``--workflow`` then rebuilds every landscape panel
 of config/config.yaml with ``snakemake --cores 2 --forcerun landscape`` and reports its wall time.
 """
 
@@ -42,17 +43,19 @@ def main() -> None:
     device = load_device(cfg["device"], args.bias, cfg["device_overrides"])
     panel = make_panel(device, args.tg, args.theta, cfg["pulses"], cfg["numerics"], cfg["landscape"])
     Am, fm = grid_axes(cfg["landscape"])
-    per_point, per_panel = [], []
+    per_point, per_point_cpu, per_panel = [], [], []
     for k in range(args.repeat):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         grid = landscape(panel, Am, fm)
-        seconds = time.perf_counter() - start
+        seconds, cpu = time.perf_counter() - start, time.process_time() - start_cpu
         per_panel.append(seconds)
-        per_point.append(seconds / grid["valid"].sum())
+        per_point.append(1e3 * seconds / grid["valid"].sum())
+        per_point_cpu.append(1e3 * cpu / grid["valid"].sum())
         print(f"run {k + 1}: {seconds:.2f} s for {grid['valid'].size} points ({grid['valid'].sum()} valid), "
-              f"{1e3 * per_point[-1]:.2f} ms per calibrated point", flush=True)
-    print(f"median seconds per calibrated grid point: {statistics.median(per_point):.5f} "
-          f"(panel {statistics.median(per_panel):.2f} s; OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS')})")
+              f"{per_point[-1]:.2f} ms per calibrated point (CPU {per_point_cpu[-1]:.2f} ms)", flush=True)
+    print(f"median ms per calibrated grid point: {statistics.median(per_point):.2f} wall, "
+          f"{statistics.median(per_point_cpu):.2f} CPU (panel {statistics.median(per_panel):.2f} s; "
+          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS')})")
     if args.workflow:
         targets = [f"results/landscape/bias{b}_tg{float(tg):g}_{th}.npz" for b in cfg["bias_points"]
                    for tg in cfg["gate_times_ns"] for th in ("pi", "pi2")]

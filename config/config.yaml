@@ -102,6 +102,9 @@ landscape:                      # Fig. S3 leakage landscapes and the Wah-Wah opt
   max_iterations: 40            # Newton iterations per point
   optimiser_starts: 3           # deepest grid valleys refined by Nelder-Mead
   optimiser_max_evals: 200      # objective evaluations per start
+  measured_procedure:           # Fig. S3 (a, c) by the experiment's procedure: figure figS3_measured_procedure
+    enabled: true               # beta calibrated at f_m = min and max only, linear in f_m between (A_theta calibrated)
+    n_phases: 80                # the caption's phase count for the measured maps
 rb:                             # randomized benchmarking, Figs. 3 and S4 (config/README.md, "RB")
   bias_point: 1
   gate_times_ns: [16, 20, 24]
@@ -141,3 +144,18 @@ readout:                        # dispersive readout, beta calibration, 1-2 puls
   buffer_ns: 2.0                # t_b after each pulse (preparations and tune-up pairs)
   tuneup_fraction: 0.2          # the tune-up also runs with A_theta and beta mis-set by +- this
   beta12_start_ns: 0.3          # start of the 1-2 DRAG calibration (A and beta calibrated)
+
+speed_map:                      # beyond the paper: shortest t_g meeting the thresholds vs delta (config/README.md, "Speed-limit map")
+  enabled: false                # true: `rule all` builds it too; `snakemake --cores 2 speed_limit_map` builds it either way
+  bias_point: 1                 # everything but Q_b's f01 as at this bias point
+  delta_MHz: {min: -150.0, max: 150.0, step: 10.0}   # delta/2pi = f12_b - f01_a, Q_b's f01 swept
+  bias_point_deltas: true       # also the delta of each bias point of the device (+57, -60, -81 MHz)
+  tg_ns: {min: 8.0, max: 32.0, step: 0.5}
+  thetas: [pi, pi/2]
+  max_P2b: 1.0e-3               # max over phi of P2b after the landscape's pulse train
+  max_gate_error: 1.0e-3        # average gate error of the Q_a pulse (up to a virtual Z)
+  search: bisect                # Wah-Wah along t_g: bisect (assumes monotone), scan (first that meets), full
+  chunks: 2                     # jobs over delta (interleaved), one core each
+  operating_tg_ns: 16.0         # the paper's operating t_g, marked on the figure
+  landscape: {Am_min: -1.0, Am_max: 1.0, n_Am: 11, fm_min_MHz: 0.0, fm_max_MHz: 150.0, n_fm: 11,
+              optimiser_starts: 1, optimiser_max_evals: 60}   # coarse grid + Nelder-Mead of the Wah-Wah search

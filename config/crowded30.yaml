@@ -40,3 +40,7 @@ rb:
   # `paper` would need Table S3 Wah-Wah rows at every RB gate time; there is no paper for
   # this chip, so RB uses the optimised pulses of the landscape stage only.
   wahwah_parameters: [optimised]
+
+qpt:
+  gate_times_ns: [16, 24]     # must be among rb.gate_times_ns
+  wahwah_parameters: [optimised]

@@ -125,3 +125,95 @@ def test_landscape_grid_must_contain_the_drag_column():
     cfg = {**CONFIG, "device": DEVICE, "landscape": {**CONFIG["landscape"], "n_Am": 40}}
     with pytest.raises(ConfigError, match="A_m = 0"):
         validate_run_config(cfg, [str(ROOT / "config" / "config.yaml")])
+
+
+def test_fast_propagators_match_the_magnus_chain_for_odd_steps_and_asymmetric_pulses():
+    from wahwah.control.landscape import fast_propagators
+    from wahwah.physics.propagate import pulse_propagators
+    rng = np.random.default_rng(3)
+    for tg in (16.1, 20.0):  # 81 steps (odd: a middle step) and 100
+        pan = panel(tg=tg)
+        env = envelopes(pan, [0.9, -0.6, 0.0], [12.5, 40.0, 0.0])
+        amps = env.first_estimate[:, None, None] * 1.02
+        betas = np.array([0.9, -0.3, 0.6])[:, None, None]
+        for op in (pan.op_a, pan.op_b):
+            ref = pulse_propagators(op, amps * env.i, amps * betas * env.q, env.h)
+            fast = fast_propagators(op, amps * env.i, amps * betas * env.q, env.h)
+            assert np.max(np.abs(fast - ref)) < 1e-12
+            block = fast_propagators(op, amps * env.i, amps * betas * env.q, env.h, qubit_block=True)
+            assert np.max(np.abs(block - ref[:, :2, :2])) < 1e-12
+    # envelopes without the time symmetry take the whole chain
+    omega_i, omega_q = rng.normal(0, 0.3, (2, 2, 2, 80))
+    ref = pulse_propagators(pan.op_a, omega_i, omega_q, 0.2)
+    assert np.max(np.abs(fast_propagators(pan.op_a, omega_i, omega_q, 0.2) - ref)) < 1e-12
+
+
+def test_state_train_equals_the_propagator_train():
+    from wahwah.control.landscape import train_leakage
+    pan = panel(n_phases=37)
+    env = envelopes(pan, [0.0, 0.9, 0.5], [0.0, 12.5, 60.0])
+    u_b = propagators(pan.op_b, env, np.arange(3), env.first_estimate, [0.6, 0.9, 1.2])
+    trains = train_propagators(u_b[:, None], pan.op_b, pan.phases, pan.n_pulses, pan.buffer_ns)
+    p2 = np.abs(trains[..., 2, :] @ embed(INITIAL_STATES["qb"], pan.op_b.levels)) ** 2
+    assert np.max(np.abs(train_leakage(pan, u_b) - p2)) < 1e-13
+
+
+def test_boundary_beta_is_linear_between_the_outermost_calibrated_columns():
+    from wahwah.control.landscape import boundary_beta
+    fm = np.array([0.0, 10.0, 20.0, 40.0])
+    beta = np.array([[1.0, 5.0, 5.0, 2.0], [np.nan, 0.5, 9.0, 1.5], [np.nan, np.nan, np.nan, 1.0]])
+    out = boundary_beta(fm, {"beta_ns": beta})
+    assert np.allclose(out[0], [1.0, 1.25, 1.5, 2.0])
+    assert np.allclose(out[1], [1 / 6, 0.5, 5 / 6, 1.5])  # no pulse at f_m = 0: the line through the next column
+    assert np.all(np.isnan(out[2]))
+
+
+@pytest.mark.parametrize("theta", ["pi", "pi/2"])
+def test_measured_procedure(theta):
+    """Fig. S3 (a, c)'s procedure beside the calibrated map, on a coarse grid.
+
+    What must hold: beta is the calibrated one at the ends of the f_m range and linear in
+    f_m between; at the ends the pulses are the calibrated pulses, so their maps differ by
+    the phase grid alone (80 against 200 phases), and both maxima lie below the maximum over
+    the union of the two grids; everywhere the procedure's gate error is no smaller than the
+    calibrated one (the calibration minimises it over A_theta and beta, the procedure over
+    A_theta at a given beta). The leakage itself has no such bound inside: the calibrated
+    beta minimises Q_a's gate error, not Q_b's P2b, so the procedure's map may lie lower.
+    """
+    from wahwah.control.landscape import measured_procedure
+    settings = {**SETTINGS, "n_Am": 5, "n_fm": 6}
+    pan = panel(theta=theta, n_Am=5, n_fm=6)
+    Am, fm = grid_axes(settings)
+    grid = landscape(pan, Am, fm)
+    out = measured_procedure(pan, Am, fm, grid, 80)
+    ends = [0, -1]
+    cal = np.isfinite(grid["beta_ns"][:, ends])
+    assert np.array_equal(out["beta_ns"][:, ends][cal], grid["beta_ns"][:, ends][cal])
+    line = grid["beta_ns"][:, :1] + (grid["beta_ns"][:, -1:] - grid["beta_ns"][:, :1]) * (fm - fm[0]) / (fm[-1] - fm[0])
+    rows = np.all(cal, axis=1)
+    assert np.allclose(out["beta_ns"][rows], line[rows], rtol=0, atol=1e-12)
+    both = out["valid"] & grid["valid"]
+    assert both.sum() >= 0.8 * both.size
+    assert np.all(out["gate_error"][both] >= grid["gate_error"][both] - 1e-12)
+    edge = both[:, ends]
+    for key, tol in (("A_theta_MHz", 1e-5), ("gate_error", 1e-9)):
+        assert np.allclose(out[key][:, ends][edge], grid[key][:, ends][edge], rtol=tol, atol=1e-12)
+    assert np.allclose(out["max_P2b_panel_phases"][:, ends][edge], grid["max_P2b"][:, ends][edge], rtol=1e-5,
+                       atol=1e-10)
+    proc, cal80 = out["max_P2b"][:, ends][edge], out["max_P2b_calibrated_procedure_phases"][:, ends][edge]
+    assert np.allclose(proc, cal80, rtol=1e-5, atol=1e-10)  # the same pulses on the same phases
+    union = out["max_P2b_calibrated_union_phases"][:, ends][edge]
+    assert np.all(grid["max_P2b"][:, ends][edge] - proc <= union - cal80 + 1e-10)  # the phase grid's effect
+    assert np.all(proc <= union * (1 + 1e-5) + 1e-10)
+    assert np.all(out["max_P2b"][both] <= out["max_P2b_union_phases"][both])
+    assert np.all(grid["max_P2b"][grid["valid"]] <= out["max_P2b_calibrated_union_phases"][grid["valid"]] + 1e-14)
+
+
+def test_measured_procedure_settings_are_validated():
+    cfg = {**CONFIG, "device": DEVICE,
+           "landscape": {**CONFIG["landscape"], "measured_procedure": {"enabled": True, "n_phases": 0}}}
+    with pytest.raises(ConfigError, match="n_phases"):
+        validate_run_config(cfg, [str(ROOT / "config" / "config.yaml")])
+    cfg["landscape"]["measured_procedure"] = {"enabled": True, "phases": 80}
+    with pytest.raises(ConfigError):
+        validate_run_config(cfg, [str(ROOT / "config" / "config.yaml")])

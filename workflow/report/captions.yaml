@@ -1,7 +1,7 @@
 # Captions of the HTML report (`snakemake --report results/report.html`), read by
 # workflow/rules/report.smk. reStructuredText; {name} fields are filled from the run's
 # config (report.smk, CAPTION_VALUES), so the numbers follow the config that built the run.
-# Avoid "|" (an rst substitution) and unpaired "*" or "`" in the texts.
+# Keep the texts plain (no markup; write \| for a "|"): the report also lists them as job parameters.
 #
 # figures: name -> label (paper figures: the paper's numbering; others are listed by name),
 # shows (a few words for the result list) and caption (2-4 sentences: what is shown, what was simulated, key numbers).
@@ -14,9 +14,10 @@ figures:
     label: Fig. 1
     shows: levels; DRAG and Wah-Wah envelopes
     caption: >-
-      **(a)** Level diagram of both transmons at bias point {strobe_bias}, from the resolved device
-      model (``results/device/bias{strobe_bias}.json``): Q_b's 1-2 transition sits
-      δ = ω12(b) − ω01(a) from the Q_a drive (δ/2π marked in the title). **(b)** DRAG and **(c)** Wah-Wah
+      Panel (a): the level diagram of both transmons at bias point {strobe_bias}, from the resolved device
+      model (results/device/bias{strobe_bias}.json): Q_b's 1-2 transition sits
+      δ = ω12(b) − ω01(a) from the Q_a drive (δ/2π in the title; below, every transition
+      frequency, solid Q_a, dashed Q_b). (b) DRAG and (c) Wah-Wah
       π/2 envelopes, in-phase Ω_I and quadrature Ω_Q in MHz, of the calibrated t_g = {strobe_tg} ns
       Q_a gates ({strobe_parameters} parameters: Table S3's A_m, f_m and β, A_θ calibrated). Nothing is
       fitted here; δ and the speed limit 2π/δ are the scorecard's first rows.
@@ -35,11 +36,11 @@ figures:
 
   fig3:
     label: Fig. 3
-    shows: RB error per step vs step time, 16 ns
+    shows: RB error per step vs step time, {rb_main_tg} ns
     caption: >-
       Randomized-benchmarking error per step (EPS) against the step time t_s = 2 (t_g + t_b) at
-      t_g = {rb_main_tg} ns: **(b)** Q_b alone and alternating with Q_a DRAG, Table S3 Wah-Wah or
-      optimised Wah-Wah pulses; **(c)** Q_a with DRAG and Wah-Wah pulses, standard and alternating.
+      t_g = {rb_main_tg} ns: (b) Q_b alone and alternating with Q_a DRAG, Table S3 Wah-Wah or
+      optimised Wah-Wah pulses; (c) Q_a with DRAG and Wah-Wah pulses, standard and alternating.
       Pulse-level open-system simulation (T1, white and low-frequency noise calibrated to Table S2,
       virtual-Z compensation) of {rb_sequences} sequences ({rb_trains} trains × {rb_randomisations}
       Pauli randomisations) spanning {rb_span} µs; EPS from the amplitude-free fits with 95 %
@@ -77,7 +78,7 @@ figures:
       (left) and π/2 (right) pulses at bias point 1, t_g = 16 ns (the paper's panels b and d). Each of
       the {ls_nAm} × {ls_nfm} grid points (A_m from {ls_Am_min} to {ls_Am_max}, f_m from {ls_fm_min} to
       {ls_fm_max} MHz) is a Q_a pulse with A_θ and β calibrated; grey: invalid points; circles: Table
-      S3's manual optima; stars: the simulated optima (``results/tables/wahwah_optima.csv``, scorecard
+      S3's manual optima; stars: the simulated optima (results/tables/wahwah_optima.csv, scorecard
       rows citing Table S3; Fig. S3).
 
   figS3_panel:
@@ -90,6 +91,17 @@ figures:
       {ls_phases} phases; circles: Table S3's optima where it lists this (bias point, t_g); stars: the
       simulated optima.
 
+  figS3_measured_procedure:
+    label: Fig. S3 (a, c) procedure
+    shows: the maps by the measured maps' procedure
+    caption: >-
+      Why the measured maps of Fig. S3 (a, c) differ from the simulated ones (b, d), at bias point 1,
+      t_g = 16 ns: the measurement optimised β only at the two ends of the f_m range, interpolated it
+      linearly in ω_m at fixed A_m, and used {proc_phases} phases; the simulated maps calibrate β at
+      every point and use {ls_phases} phases. Rows: π and π/2 pulses; columns: the simulated map, the
+      same map by the measurement's procedure, log10 of their ratio, and the procedure's β minus the
+      calibrated one (the cause). Circles: Table S3's manual optima.
+
   figS4:
     label: Fig. S4
     shows: RB error per step vs step time, longer t_g
@@ -97,7 +109,7 @@ figures:
       As Fig. 3 at the longer gate times t_g = {rb_s4_tg} ns (one column each): EPS of Q_b (top) and
       Q_a (bottom) against t_s for standard and alternating RB, with 95 % bootstrap intervals and the
       straight-line extrapolation of standard RB. Same simulation and fits as Fig. 3 ({rb_sequences}
-      sequences per case); t_g |δ|/2π at these gate times is a scorecard row (Fig. S4 caption).
+      sequences per case); t_g \|δ\|/2π at these gate times is a scorecard row (Fig. S4 caption).
 
   figS5:
     label: Fig. S5
@@ -138,8 +150,18 @@ figures:
     caption: >-
       Leakage max_φ P2b after four Q_a pulses against t_g ({gate_times} ns) for DRAG (dashed) and the
       optimised Wah-Wah pulse (solid) at each bias point ({bias_points}), π and π/2 pulses; dotted: the
-      speed limit 2π/δ of each bias point. From the optimiser's table ``results/tables/wahwah_optima.csv``:
+      speed limit 2π/δ of each bias point. From the optimiser's table results/tables/wahwah_optima.csv:
       where Wah-Wah cancels the leakage that DRAG cannot below the speed limit.
+
+  speed_limit_map:
+    shows: shortest t_g meeting the thresholds vs δ
+    caption: >-
+      The shortest gate time at which DRAG and optimised Wah-Wah Q_a pulses keep max_φ P2b ≤ {sm_max_p2b}
+      and the gate error ≤ {sm_max_err}, against δ/2π = f12(b) − f01(a) from {sm_delta_min} to
+      {sm_delta_max} MHz (Q_b's f01 swept, everything else as at bias point {sm_bias}), for π and π/2
+      pulses; t_g from {sm_tg_min} to {sm_tg_max} ns, triangles where none meets. Background: DRAG's
+      max_φ P2b; dotted: the speed limit 2π/δ; stars: the paper's bias points at t_g = {sm_operating} ns.
+      Optional (speed_map.enabled), since it costs minutes.
 
   rb_decays:
     shows: fidelity decays behind Fig. 3 and their fits
@@ -180,17 +202,19 @@ figures:
       Transfer matrices R_pq (9 × 4: qubit inputs to qutrit outputs in the Pauli-like bases) of idling
       Q_b at t_i = {qpt_heatmap} µs and the shortest t_g for every scenario (rows): the paper's
       least-squares estimate (left) beside the engine's exact process (right), colour scale −1 to 1.
+      Every t_i and t_g, and the CPTP fits, are in results/qpt/ptm.csv.
 
-tables:
-  scorecard: {holds: every number the paper quotes beside the simulated one}
-  gates: {holds: calibrated A_θ, β, gate error and leakage of every gate}
-  wahwah_optima: {holds: optimised Wah-Wah pulses beside Table S3's}
-  t2: {holds: simulated Ramsey and echo T2 against Table S2}
-  virtual_z: {holds: induced spectator phases per pulse}
-  rb_eps: {holds: RB error per step of every case and fit}
-  rb_extrapolation: {holds: EPS(t_s) straight-line fits and intercepts}
-  rb_gates: {holds: the RB gate set with its virtual-Z phases}
-  rb_operating_points: {holds: Wah-Wah RB operating-point candidates}
-  rb_budget: {holds: RB error budget (full / coherent / decoherence limit)}
-  readout: {holds: dispersive readout and β calibration}
-  qpt: {holds: tomography fidelities F_gate, F1, F2, P_leak}
+tables:  # name -> what the table holds (a few words)
+  scorecard: "every number the paper quotes beside the simulated one"
+  gates: "calibrated A_θ, β, gate error and leakage of every gate"
+  wahwah_optima: "optimised Wah-Wah pulses beside Table S3's"
+  t2: "simulated Ramsey and echo T2 against Table S2"
+  virtual_z: "induced spectator phases per pulse"
+  rb_eps: "RB error per step of every case and fit"
+  rb_extrapolation: "EPS(t_s) straight-line fits and intercepts"
+  rb_gates: "the RB gate set with its virtual-Z phases"
+  rb_operating_points: "Wah-Wah RB operating-point candidates"
+  rb_budget: "RB error budget (full / coherent / decoherence limit)"
+  readout: "dispersive readout and β calibration"
+  qpt: "tomography fidelities F_gate, F1, F2, P_leak"
+  speed_limit_map: "shortest t_g meeting the thresholds per δ, θ and envelope"

@@ -24,6 +24,8 @@ rule superops:
         settings=DEC,
     log:
         "results/logs/superops/bias{bias}.log",
+    benchmark:
+        "results/benchmarks/superops_bias{bias}.tsv"
     script:
         "../scripts/superops.py"
 
@@ -44,6 +46,8 @@ rule coherence:
         settings=DEC,
     log:
         "results/logs/decoherence/coherence.log",
+    benchmark:
+        "results/benchmarks/coherence.tsv"
     script:
         "../scripts/coherence.py"
 
@@ -68,6 +72,8 @@ rule virtual_z:
         settings=DEC,
     log:
         "results/logs/decoherence/virtual_z.log",
+    benchmark:
+        "results/benchmarks/virtual_z.tsv"
     script:
         "../scripts/virtual_z.py"
 
@@ -85,6 +91,8 @@ rule idling:
         settings=DEC,
     log:
         "results/logs/decoherence/idling.log",
+    benchmark:
+        "results/benchmarks/idling.tsv"
     script:
         "../scripts/idling.py"
 

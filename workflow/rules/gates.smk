@@ -33,6 +33,8 @@ rule calibrate_gates:
         numerics=RUN["numerics"],
     log:
         "results/logs/calibrate_gates/bias{bias}.log",
+    benchmark:
+        "results/benchmarks/calibrate_gates_bias{bias}.tsv"
     script:
         "../scripts/calibrate_gates.py"
 

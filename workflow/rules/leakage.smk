@@ -1,5 +1,6 @@
 # Fig. S3 leakage landscapes (one job per panel), the Wah-Wah optimiser, the optima table
-# beside Table S3, the speed-limit figure and the stage's scorecard rows.
+# beside Table S3, the speed-limit figure, the measured maps' procedure (figure
+# figS3_measured_procedure) and the stage's scorecard rows.
 
 LANDSCAPE_CODE = src("control/landscape")
 PANELS = [(b, f"{float(tg):g}", th) for b in BIAS_POINTS for tg in RUN["gate_times_ns"] for th in THETA_FILES]
@@ -7,6 +8,10 @@ PANEL_NAMES = [f"bias{b}_tg{tg}_{th}" for b, tg, th in PANELS]
 FIGS3_MAIN = (1, 16.0)  # the paper's panels (b) and (d): bias point 1, t_g = 16 ns
 FIGS3_PANELS = sorted({(b, float(tg)) for b, tg, _ in PANELS})
 FIGS3_NAMES = ["figS3" if p == FIGS3_MAIN else f"figS3_bias{p[0]}_tg{p[1]:g}" for p in FIGS3_PANELS]
+# the grid and the probe; landscape.measured_procedure is not a setting of the panels (no rerun when it changes)
+LANDSCAPE_SETTINGS = {k: v for k, v in RUN["landscape"].items() if k != "measured_procedure"}
+PROCEDURE = RUN["landscape"]["measured_procedure"]
+PROCEDURE_PANEL = f"bias{FIGS3_MAIN[0]}_tg{FIGS3_MAIN[1]:g}"  # the measured maps: bias point 1, t_g = 16 ns
 
 
 wildcard_constraints:
@@ -24,10 +29,12 @@ rule landscape:
         overrides=RUN["device_overrides"],
         pulses={k: v for k, v in RUN["pulses"].items() if k != "table"},  # Table S3 is not used here
         numerics=RUN["numerics"],
-        landscape=RUN["landscape"],
+        landscape=LANDSCAPE_SETTINGS,
         theta=lambda wc: THETA_FILES[wc.theta],
     log:
         "results/logs/landscape/bias{bias}_tg{tg}_{theta}.log",
+    benchmark:
+        "results/benchmarks/landscape_bias{bias}_tg{tg}_{theta}.tsv"
     script:
         "../scripts/landscape.py"
 
@@ -43,12 +50,37 @@ rule landscape_optimum:
         overrides=RUN["device_overrides"],
         pulses=RUN["pulses"],
         numerics=RUN["numerics"],
-        landscape=RUN["landscape"],
+        landscape=LANDSCAPE_SETTINGS,
         theta=lambda wc: THETA_FILES[wc.theta],
     log:
         "results/logs/landscape_optimum/bias{bias}_tg{tg}_{theta}.log",
+    benchmark:
+        "results/benchmarks/landscape_optimum_bias{bias}_tg{tg}_{theta}.tsv"
     script:
         "../scripts/landscape_optimum.py"
+
+
+rule landscape_measured:
+    input:
+        landscape="results/landscape/bias{bias}_tg{tg}_{theta}.npz",
+        device=RUN["device"],
+        code=LANDSCAPE_CODE,
+    output:
+        "results/landscape/measured_bias{bias}_tg{tg}_{theta}.npz",
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        pulses={k: v for k, v in RUN["pulses"].items() if k != "table"},
+        numerics=RUN["numerics"],
+        landscape=LANDSCAPE_SETTINGS,
+        procedure=PROCEDURE,
+        theta=lambda wc: THETA_FILES[wc.theta],
+    log:
+        "results/logs/landscape_measured/bias{bias}_tg{tg}_{theta}.log",
+    benchmark:
+        "results/benchmarks/landscape_measured_bias{bias}_tg{tg}_{theta}.tsv"
+    script:
+        "../scripts/landscape.py"
 
 
 rule wahwah_optima:
@@ -76,6 +108,27 @@ rule figS3:
         figures=FIGS3_PANELS,
     log:
         "results/logs/figures/figS3.log",
+    script:
+        "../scripts/fig_landscape.py"
+
+
+rule figS3_measured_procedure:
+    input:
+        landscapes=expand("results/landscape/{panel}_{theta}.npz", panel=PROCEDURE_PANEL, theta=THETA_FILES),
+        measured=expand("results/landscape/measured_{panel}_{theta}.npz", panel=PROCEDURE_PANEL, theta=THETA_FILES),
+        code=src("figures/landscape_procedure"),
+    output:
+        pdf="results/figures/figS3_measured_procedure.pdf",
+        png="results/figures/figS3_measured_procedure.png",
+        csv="results/figures/figS3_measured_procedure.csv",
+    params:
+        thetas=[THETA_FILES[th] for th in THETA_FILES],
+        panel={"bias_point": FIGS3_MAIN[0], "tg_ns": FIGS3_MAIN[1]},
+        procedure=PROCEDURE,
+        table=[r for r in RUN["pulses"]["table"] if r["bias_point"] == FIGS3_MAIN[0]
+               and float(r["tg_ns"]) == FIGS3_MAIN[1] and r["target"] == "qa" and r["envelope"] == "wahwah"],
+    log:
+        "results/logs/figures/figS3_measured_procedure.log",
     script:
         "../scripts/fig_landscape.py"
 
@@ -109,6 +162,7 @@ rule scorecard_landscape:
 
 localrules:
     figS3,
+    figS3_measured_procedure,
     speed_limit,
     wahwah_optima,
     scorecard_landscape,
@@ -116,3 +170,5 @@ localrules:
 
 SCORECARD_PARTS.append("results/tables/scorecard/landscape.csv")
 ALL_TARGETS.extend(["results/tables/wahwah_optima.csv", *rules.figS3.output, *rules.speed_limit.output])
+if PROCEDURE["enabled"] and FIGS3_MAIN in FIGS3_PANELS:  # the measured maps exist for that panel only
+    ALL_TARGETS.extend(rules.figS3_measured_procedure.output)

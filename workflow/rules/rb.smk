@@ -24,6 +24,8 @@ rule rb_sequences:
         shortest_step=min(float(t) for t in RB["gate_times_ns"]) + RB["standard"]["tb_min_ns"],
     log:
         "results/logs/rb/sequences_{pauli}.log",
+    benchmark:
+        "results/benchmarks/rb_sequences_{pauli}.tsv"
     script:
         "../scripts/rb_sequences.py"
 
@@ -71,6 +73,8 @@ rule rb_gates:
         n_pulses=RUN["landscape"]["n_pulses"],
     log:
         "results/logs/rb/gates_tg{tg}.log",
+    benchmark:
+        "results/benchmarks/rb_gates_tg{tg}.tsv"
     script:
         "../scripts/rb_gates.py"
 
@@ -109,6 +113,8 @@ rule rb_fit:
         rb=RB,
     log:
         "results/logs/rb/fit_tg{tg}_{pauli}.log",
+    benchmark:
+        "results/benchmarks/rb_fit_tg{tg}_{pauli}.tsv"
     script:
         "../scripts/rb_fit.py"
 

@@ -26,6 +26,8 @@ rule readout_pulses12:
         beta_start=RO["beta12_start_ns"],
     log:
         "results/logs/readout/pulses12.log",
+    benchmark:
+        "results/benchmarks/readout_pulses12.tsv"
     script:
         "../scripts/readout_pulses12.py"
 
@@ -47,6 +49,8 @@ rule readout_calibration:
         readout=RO,
     log:
         "results/logs/readout/calibration.log",
+    benchmark:
+        "results/benchmarks/readout_calibration.tsv"
     script:
         "../scripts/readout_calibration.py"
 
@@ -69,6 +73,8 @@ rule readout_tuneup:
         readout=RO,
     log:
         "results/logs/readout/tuneup.log",
+    benchmark:
+        "results/benchmarks/readout_tuneup.tsv"
     script:
         "../scripts/readout_tuneup.py"
 

@@ -2,14 +2,14 @@
 # figure in paper order (main text, supplement, beyond the paper), then every table to download.
 # Generic over what the stages declare, so new figures and tables join by themselves: figures
 # are the results/figures/<name>.png in ALL_TARGETS, tables the results/tables/<name>.csv in
-# ALL_TARGETS or among the rules' outputs. The stage rules stay untouched: small local copy
-# rules flag the copies under results/report/ for the report. Captions: workflow/report/.
+# ALL_TARGETS or read by the rules that make ALL_TARGETS (tables_the_run_builds). The stage
+# rules stay untouched: small local copy rules flag the copies under results/report/ for the
+# report. Captions: workflow/report/ (captions.yaml; *.rst templates; style.css).
 # Include this file after every stage (it reads ALL_TARGETS at parse time).
 import re
-import shutil
 
 import yaml
-from snakemake.io import contains_wildcard
+from snakemake.io import apply_wildcards
 from wahwah.report.html import RATIO_TOLERANCE, ZERO_TOLERANCE
 
 REPORT_DIR = Path(workflow.basedir) / "workflow" / "report"
@@ -17,8 +17,8 @@ REPORT_CATEGORIES = {"scorecard": "1. Scorecard", "main": "2. Main-text figures"
                      "supplement": "3. Supplementary figures", "beyond": "4. Beyond the paper",
                      "tables": "5. Tables"}
 # Figures beyond the paper, in the order of the stages that make them; others follow by name.
-REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "rb_decays", "rb_budget", "rb_noise",
-                       "tuneup", "qpt_ptm"]
+REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "rb_decays",
+                       "rb_budget", "rb_noise", "tuneup", "qpt_ptm"]
 REPORT_CAPTIONS = yaml.safe_load((REPORT_DIR / "captions.yaml").read_text())
 
 
@@ -104,6 +104,7 @@ CAPTION_VALUES = {
     "ls_nAm": _num(_cfg("landscape", "n_Am")), "ls_nfm": _num(_cfg("landscape", "n_fm")),
     "ls_Am_min": _num(_cfg("landscape", "Am_min")), "ls_Am_max": _num(_cfg("landscape", "Am_max")),
     "ls_fm_min": _num(_cfg("landscape", "fm_min_MHz")), "ls_fm_max": _num(_cfg("landscape", "fm_max_MHz")),
+    "proc_phases": _num(_cfg("landscape", "measured_procedure", "n_phases")),
     "coh_points": _num(_cfg("decoherence", "coherence", "points")),
     "tau_qa": _noise(_cfg("decoherence", "correlation_time_us", "qa", default=None)),
     "tau_qb": _noise(_cfg("decoherence", "correlation_time_us", "qb", default=None)),
@@ -123,6 +124,10 @@ CAPTION_VALUES = {
     "qpt_shots": _num(_cfg("qpt", "shots_per_sequence")),
     "qpt_sequences": _num(_times("qpt", "trains") * _times("qpt", "randomisations")),
     "qpt_heatmap": _num(_cfg("qpt", "heatmap_t_idle_us")),
+    "sm_max_p2b": _num(_cfg("speed_map", "max_P2b")), "sm_max_err": _num(_cfg("speed_map", "max_gate_error")),
+    "sm_delta_min": _num(_cfg("speed_map", "delta_MHz", "min")), "sm_delta_max": _num(_cfg("speed_map", "delta_MHz", "max")),
+    "sm_tg_min": _num(_cfg("speed_map", "tg_ns", "min")), "sm_tg_max": _num(_cfg("speed_map", "tg_ns", "max")),
+    "sm_bias": _num(_cfg("speed_map", "bias_point")), "sm_operating": _num(_cfg("speed_map", "operating_tg_ns")),
     "ro_shots": _num(_cfg("readout", "shots")), "ro_tg": _num(_cfg("readout", "tg_ns")),
     "ro_bias": _num(_cfg("rb", "bias_point")),
     "ro_fraction_pct": (_num(100 * _cfg("readout", "tuneup_fraction"))
@@ -141,10 +146,34 @@ def fill(text, **extra):
 
 
 REPORT_FIGURES = sorted(_declared(r"results/figures/([^/]+)\.png", ALL_TARGETS), key=figure_order)
-REPORT_TABLES = _declared(r"results/tables/([^/]+)\.csv",
-                          [*ALL_TARGETS, *(f for r in workflow.rules for f in r.output if not contains_wildcard(f))])
-REPORT_TABLES = ["scorecard", *(t for t in REPORT_TABLES if t != "scorecard")] if "scorecard" in REPORT_TABLES \
-    else REPORT_TABLES
+
+
+def tables_the_run_builds():
+    """The results/tables/<name>.csv in ALL_TARGETS and those the rules making ALL_TARGETS read (their
+    static inputs, transitively): every table `rule all` writes, and no optional stage's table."""
+    producers = [r for r in workflow.rules if r.name != "all"]
+    todo, seen, tables = [str(t) for t in ALL_TARGETS], set(), []
+    while todo:
+        path = todo.pop(0)
+        if path in seen or not path.startswith("results/"):
+            continue
+        seen.add(path)
+        if re.fullmatch(r"results/tables/[^/]+\.csv", path):
+            tables.append(path)
+        for r in producers:
+            if not r.is_producer(path):
+                continue
+            wildcards = r.get_wildcards(path)
+            for item in r.input:
+                if isinstance(item, str):  # input functions are skipped
+                    try:
+                        todo.append(apply_wildcards(str(item), wildcards))
+                    except Exception:  # a wildcard the output does not define
+                        pass
+    return _declared(r"results/tables/([^/]+)\.csv", tables)
+
+
+REPORT_TABLES = sorted(tables_the_run_builds(), key=lambda t: t != "scorecard")  # the scorecard first
 
 
 def figure_entry(name):
@@ -165,29 +194,26 @@ def _figure_info():
         count[section] = count.get(section, 0) + 1
         entry, extra = figure_entry(name)
         csv = next((c for c in (name, name.split("_")[0]) if f"results/figures/{c}.csv" in map(str, ALL_TARGETS)), None)
-        files = f"Files: ``results/figures/{name}.pdf`` and ``.png``" + (
-            f"; the plotted data: ``results/figures/{csv}.csv``." if csv else ".")
         if entry is None:
-            caption = f"Figure ``{name}`` of the workflow (no caption written yet in ``workflow/report/captions.yaml``)."
+            caption = f"Figure {name} of the workflow (no caption written yet in workflow/report/captions.yaml)."
             label, shows = name, name.replace("_", " ")
         else:
             caption = fill(entry["caption"], **extra)
             label = fill(entry.get("label", name), **extra) if section != "beyond" else name
             shows = fill(entry.get("shows", ""), **extra)
-        info[name] = {"category": REPORT_CATEGORIES[section], "caption": f"{caption}\n\n{files}",
+        info[name] = {"category": REPORT_CATEGORIES[section], "caption": caption,
+                      "data": f"results/figures/{csv}.csv" if csv else "",
                       "labels": {"#": f"{count[section]:02d}", "figure": label, "shows": shows}}
     return info
 
 
 def _table_info():
+    # Label names sort as they should be shown (the report lists labels in alphabetical order).
     info = {}
     entries = REPORT_CAPTIONS.get("tables", {})
     for i, name in enumerate(REPORT_TABLES, start=1):
-        holds = fill(entries.get(name, {}).get("holds", f"table {name}"))
-        info[name] = {"labels": {"#": f"{i:02d}", "table": f"{name}.csv", "holds": holds},
-                      "caption": f"``results/tables/{name}.csv``: {holds}. A tidy CSV (one observation a row, "
-                                 f"units in the column names); the parameters and package versions that made it "
-                                 f"are in ``results/tables/{name}.csv.json`` where the stage writes one."}
+        holds = fill(entries.get(name, f"table {name}"))
+        info[name] = {"labels": {"#": f"{i:02d}", "file": f"{name}.csv", "holds": holds}, "holds": holds}
     return info
 
 
@@ -206,7 +232,7 @@ rule report_scorecard:
     output:
         report("results/report/scorecard.html", caption="../report/scorecard.rst",
                category=REPORT_CATEGORIES["scorecard"],
-               labels={"table": "scorecard", "shows": "paper vs simulated, judged"}),
+               labels={"file": "scorecard.html", "holds": "paper vs simulated, judged"}),
     params:
         ratio_tolerance=RATIO_TOLERANCE,
         zero_tolerance=ZERO_TOLERANCE,
@@ -228,11 +254,11 @@ rule report_figure:
         name=_one_of(REPORT_FIGURES),
     params:
         caption=lambda wc: REPORT_FIGURE_INFO[wc.name]["caption"],
+        data=lambda wc: REPORT_FIGURE_INFO[wc.name]["data"],
     log:
         "results/logs/report/figures/{name}.log",
-    run:
-        shutil.copyfile(input[0], output[0])
-        Path(log[0]).write_text(f"copied {input[0]} to {output[0]}\n")
+    shell:  # a shell job: a run: block would re-parse the workflow in a subprocess (seconds per job)
+        "cp {input:q} {output:q} && echo 'copied {input} to {output}' > {log:q}"
 
 
 rule report_table:
@@ -244,12 +270,11 @@ rule report_table:
     wildcard_constraints:
         table=_one_of(REPORT_TABLES),
     params:
-        caption=lambda wc: REPORT_TABLE_INFO[wc.table]["caption"],
+        holds=lambda wc: REPORT_TABLE_INFO[wc.table]["holds"],
     log:
         "results/logs/report/tables/{table}.log",
-    run:
-        shutil.copyfile(input[0], output[0])
-        Path(log[0]).write_text(f"copied {input[0]} to {output[0]}\n")
+    shell:  # a shell job: a run: block would re-parse the workflow in a subprocess (seconds per job)
+        "cp {input:q} {output:q} && echo 'copied {input} to {output}' > {log:q}"
 
 
 localrules:

@@ -16,5 +16,7 @@ rule stroboscopic:
         theta=lambda wc: THETA_FILES[wc.theta],
     log:
         "results/logs/stroboscopic/{theta}.log",
+    benchmark:
+        "results/benchmarks/stroboscopic_{theta}.tsv"
     script:
         "../scripts/stroboscopic.py"

@@ -34,15 +34,20 @@ rng = np.random.default_rng(seed_for(qpt["seed"], "qb", "experiment") + int(tg))
 rows, ptm = [], []
 for key in sorted({k.split("#")[0] for k in arrays if "#" in k}):
     scenario, params = key.split("|")
-    out = tomography(arrays[f"{key}#populations"], arrays[f"{key}#channel_out"], readout, beta_cal,
-                     qpt["shots_per_sequence"], qpt["bootstrap_resamples"], rng, preps, rots)
+    pops, chan = arrays[f"{key}#populations"], arrays[f"{key}#channel_out"]
+    if len(pops) == 1:  # true idling: one sequence, measured as often as the RB scenarios' 64 (same shot noise)
+        n_rep = qpt["trains"] * qpt["randomisations"]
+        pops, chan = np.repeat(pops, n_rep, axis=0), np.repeat(chan, n_rep, axis=0)
+    out = tomography(pops, chan, readout, beta_cal, qpt["shots_per_sequence"], qpt["bootstrap_resamples"], rng,
+                     preps, rots)
     for r in out:
         t = r["t_index"]
         keys = {"tg_ns": tg, "scenario": scenario, "parameters": params, "estimator": r["estimator"],
                 "t_idle_ns": t_idle[t]}
         rows.append({**keys, **{k: r[k] for k in ("F_gate", "F_gate_ci_low", "F_gate_ci_high", "F1", "F2", "P_leak")},
                      "F_gate_model": model["F_gate"][t], "F1_model": model["F1"][t], "F2_model": model["F2"][t],
-                     "T1_us": t1, "Tphi_us": tphi, "n_sequences": arrays[f"{key}#populations"].shape[0]})
+                     "T1_us": t1, "Tphi_us": tphi, "n_sequences": arrays[f"{key}#populations"].shape[0],
+                     "n_measurements": len(pops)})
         for (i, j), v in np.ndenumerate(r["R"]):
             ptm.append({**keys, "p": i + 1, "q": j + 1, "value": v})
     log.info("%s: F_gate (lsq) at the last t_i = %.4f", key, rows[-3]["F_gate"])

@@ -99,9 +99,6 @@ def invert_cptp(voltages: np.ndarray, design: np.ndarray) -> tuple[np.ndarray, n
     return choi_transfer(choi), choi
 
 
-ESTIMATORS = ("lsq", "cptp", "exact")
-
-
 def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_cal: np.ndarray, shots: int,
                resamples: int, rng: np.random.Generator, preparations: list, pre_rotations: list) -> list[dict]:
     """Every estimator's transfer matrix and fidelities at each idle time, with bootstrap intervals.

@@ -384,3 +384,15 @@ def extrapolations(selected: pd.DataFrame, first: int = 10) -> pd.DataFrame:
         fit = linear_extrapolation(grp.ts_ns, grp.eps, grp.eps_ci_low, grp.eps_ci_high, first)
         rows.append({**dict(zip(CASE_COLUMNS, keys)), "models": "+".join(sorted(grp.model.unique())), **fit})
     return pd.DataFrame(rows)
+
+
+def select_case(frame: pd.DataFrame, target: str, mode: str, target_envelope: str, other_envelope: str,
+                target_parameters: str | None = None, other_parameters: str | None = None) -> pd.DataFrame:
+    """Rows of an RB table (rb_eps, decays, extrapolation, budget) of one case; parameters None: any."""
+    sel = frame[(frame.target == target) & (frame["mode"] == mode) & (frame.target_envelope == target_envelope)
+                & (frame.other_envelope == other_envelope)]
+    if target_parameters:
+        sel = sel[sel.target_parameters == target_parameters]
+    if other_parameters:
+        sel = sel[sel.other_parameters == other_parameters]
+    return sel.sort_values("ts_ns") if "ts_ns" in sel else sel

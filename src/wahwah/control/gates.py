@@ -136,7 +136,7 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
 
 @dataclass(frozen=True)
 class BatchCalibration:
-    """Result of :func:`calibrate_batch` for B pulses (arrays of length B; u is (B, d, d))."""
+    """Result of a batched calibration (``landscape.calibrate_stack``) of B pulses (arrays of length B; u is (B, d, d))."""
 
     x: np.ndarray
     beta_ns: np.ndarray
@@ -144,59 +144,6 @@ class BatchCalibration:
     gate_error: np.ndarray
     converged: np.ndarray
     iterations: np.ndarray
-
-
-_STENCIL = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0], [1.0, 1.0]])
-
-
-def calibrate_batch(propagate, theta: float, x0, beta0, tol: float = 1e-7, max_iter: int = 40,
-                    step: float = 1e-4, radius=(0.05, 0.3)) -> BatchCalibration:
-    """Minimise the gate error of B pulses at once over (x = A / A_est, beta): the criterion of :func:`calibrate`.
-
-    ``propagate(index, x, beta)`` returns the propagators (len(index), d, d) of pulses
-    ``index`` (ints into the batch) with amplitude factor x and DRAG beta (ns). Damped
-    Newton iterations on a finite-difference gradient and Hessian (spacing ``step``),
-    steps kept in a box ``radius`` (shrunk on rejection), batched over all unconverged
-    pulses; a pulse has converged when its Newton step is below ``tol`` in x and in beta.
-    """
-    p = np.column_stack([np.asarray(x0, float), np.asarray(beta0, float)])
-    n = len(p)
-    u = propagate(np.arange(n), p[:, 0], p[:, 1])
-    f = gate_errors(u, theta)
-    box = np.tile(np.asarray(radius, float), (n, 1))
-    converged = np.zeros(n, dtype=bool)
-    iterations = np.zeros(n, dtype=int)
-    for _ in range(max_iter):
-        a = np.flatnonzero(~converged & np.isfinite(f))
-        if not len(a):
-            break
-        iterations[a] += 1
-        m, f0 = len(a), f[a]
-        pts = p[a, None, :] + step * _STENCIL[None]
-        fs = gate_errors(propagate(np.repeat(a, 5), pts[..., 0].ravel(), pts[..., 1].ravel()), theta).reshape(m, 5)
-        g = np.column_stack([fs[:, 0] - fs[:, 1], fs[:, 2] - fs[:, 3]]) / (2 * step)
-        hxx, hbb = (fs[:, 0] - 2 * f0 + fs[:, 1]) / step**2, (fs[:, 2] - 2 * f0 + fs[:, 3]) / step**2
-        hxb = (fs[:, 4] - fs[:, 0] - fs[:, 2] + f0) / step**2
-        det = hxx * hbb - hxb**2
-        positive = (hxx > 0) & (det > 0)
-        newton = -np.column_stack([hbb * g[:, 0] - hxb * g[:, 1], hxx * g[:, 1] - hxb * g[:, 0]])
-        newton /= np.where(positive, det, 1.0)[:, None]
-        descent = -g / np.maximum(np.abs(np.column_stack([hxx, hbb])), 1e-12)
-        s = np.where(positive[:, None], newton, descent)
-        s *= np.minimum(1.0, np.min(box[a] / np.maximum(np.abs(s), 1e-300), axis=1))[:, None]
-        trial = p[a] + s
-        ut = propagate(a, trial[:, 0], trial[:, 1])
-        ft = gate_errors(ut, theta)
-        better = ft < f0
-        done = positive & (np.max(np.abs(s), axis=1) < tol)
-        acc = a[better]
-        p[acc], f[acc], u[acc] = trial[better], ft[better], ut[better]
-        box[acc] = radius
-        rejected = ~better & ~done
-        box[a[rejected]] = np.maximum(0.25 * np.abs(s[rejected]), 1e-3 * tol)
-        converged[a[done]] = True
-        converged[a[rejected & (np.max(box[a], axis=1) < tol)]] = True
-    return BatchCalibration(p[:, 0], p[:, 1], u, f, converged, iterations)
 
 
 def pulse_virtual_z(op: DrivenTransmon, shape: Shape, amplitude: float, theta: float, dt_ns: float) -> float:

@@ -226,9 +226,6 @@ def exact_inputs(levels: int) -> np.ndarray:
     return np.array([vec(q) for q in qpt_bases(levels)[0]])
 
 
-SCENARIOS = ("true_idle", "drag_rb", "wahwah_rb")
-
-
 def qb_pulses(system: OpenSystem, rows01: dict, rows12: dict, cache_dir=None) -> QbPulses:
     """Q_b's tomography pulses from gates-table rows (``rows01[theta]``) and 1-2 pulse-table rows (``rows12``).
 

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from wahwah.control.gates import rx
+
 IDENTITY, PULSE, VIRTUAL_Z = 0, 1, 2
 AXIS_PHASE = {"x": 0.0, "y": np.pi / 2}
 # (gate code, axis, sign, probability)
@@ -52,9 +54,7 @@ def ideal_gate(code: int, phase: float, theta: float) -> np.ndarray:
         return np.eye(2, dtype=complex)
     if code == VIRTUAL_Z:
         return d
-    c, s = np.cos(theta / 2), np.sin(theta / 2)
-    rx = np.array([[c, -1j * s], [-1j * s, c]])
-    return d @ rx @ d.conj().T
+    return d @ rx(theta) @ d.conj().T
 
 
 @dataclass(frozen=True)

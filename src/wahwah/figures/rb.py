@@ -12,6 +12,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from wahwah.analysis.rb import select_case
+
 NAMES = {"qa": r"$Q_a$", "qb": r"$Q_b$"}
 # (target, mode, target envelope/parameters, other envelope/parameters) -> label, colour, marker
 SERIES = {
@@ -28,15 +30,10 @@ SERIES = {
 
 
 def _select(eps: pd.DataFrame, target: str, spec: tuple) -> pd.DataFrame:
+    """Rows of one plotted series: spec = (mode, envelope[:parameters], other envelope, other parameters)."""
     mode, env, other, other_params = spec
     env, _, params = env.partition(":")
-    sel = eps[(eps.target == target) & (eps["mode"] == mode) & (eps.target_envelope == env)
-              & (eps.other_envelope == other)]
-    if params:
-        sel = sel[sel.target_parameters == params]
-    if other_params:
-        sel = sel[sel.other_parameters == other_params]
-    return sel.sort_values("ts_ns") if "ts_ns" in sel else sel
+    return select_case(eps, target, mode, env, other, params or None, other_params)
 
 
 def series_frame(eps: pd.DataFrame, tg_ns: float) -> pd.DataFrame:

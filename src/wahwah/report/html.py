@@ -19,7 +19,8 @@ The rule (stated once here, repeated on the page by :func:`tolerance_rule_html`)
   simulated values have opposite signs, a ratio means nothing: the comparison is the
   difference. A paper 0 is read as "vanishes on the figure's scale": the row agrees when
   |simulated| <= :data:`ZERO_TOLERANCE` of its unit (0.01 for dimensionless populations and
-  probabilities; no other unit is judged). Opposite signs disagree.
+  probabilities; no other unit is judged). Opposite signs disagree. An intercept without a
+  quoted interval is not judged (it sits near 0 by nature).
 * **Ratio** -- otherwise the comparison is simulated / paper, and the row agrees when the
   ratio lies within a factor :data:`RATIO_TOLERANCE` = 1.5 of 1.
 * Rows without a paper value are "simulated only"; rows with ``consumed_by_fit`` are
@@ -126,19 +127,21 @@ def judge_row(quantity: str, paper: float, simulated: float, unit: str, consumed
         res["status"] = AGREES if ok else DISAGREES
     elif paper == 0 or "intercept" in quantity.lower() or paper * simulated < 0:
         res.update(comparison_kind="difference", comparison=f"Δ = {fmt(simulated - paper, signed=True)}")
-        if paper * simulated < 0:
-            res.update(tolerance="the paper's sign", status=DISAGREES, note="sign differs from the paper's")
-        elif paper == 0 and unit in zero_tolerance:
-            tol = zero_tolerance[unit]
-            res["tolerance"] = f"|Δ| ≤ {fmt(tol)}"
-            res["status"] = AGREES if abs(simulated) <= tol else DISAGREES
+        if "intercept" in quantity.lower():  # near 0 by nature: only an interval judges it
+            res.update(status=NOT_JUDGED, note="an intercept without a quoted interval")
+        elif paper == 0:
+            if unit in zero_tolerance:
+                tol = zero_tolerance[unit]
+                res["tolerance"] = f"|Δ| ≤ {fmt(tol)}"
+                res["status"] = AGREES if abs(simulated) <= tol else DISAGREES
+            else:
+                res.update(status=NOT_JUDGED, note=f"no tolerance for a paper value of 0 in unit {unit!r}")
         else:
-            res.update(status=NOT_JUDGED, note=f"no tolerance for a paper value of 0 in unit {unit!r}"
-                       if paper == 0 else "an intercept without a quoted interval")
+            res.update(tolerance="the paper's sign", status=DISAGREES, note="sign differs from the paper's")
     else:
         ratio = simulated / paper
         res.update(comparison_kind="ratio", comparison=f"× {ratio:.4g}",
-                   tolerance=f"within × {ratio_tolerance:g}")
+                   tolerance=f"factor {ratio_tolerance:g}")
         res["status"] = AGREES if 1 / ratio_tolerance <= ratio <= ratio_tolerance else DISAGREES
     if consumed:
         res["note"] = "; ".join(filter(None, [f"consumed by fit (not a prediction): {consumed}", res["note"]]))
@@ -171,7 +174,7 @@ def judge(frame: pd.DataFrame, ratio_tolerance: float = RATIO_TOLERANCE,
 def tolerance_rule_html(ratio_tolerance: float = RATIO_TOLERANCE, zero_tolerance: dict | None = None) -> str:
     """The rule as the page states it."""
     zero_tolerance = ZERO_TOLERANCE if zero_tolerance is None else zero_tolerance
-    zero = " or ".join(f"{fmt(v)} (unit {html.escape(u)})" for u, v in zero_tolerance.items()) or "nothing"
+    zero = " or ".join(f"{fmt(v)} for unit {html.escape(u)}" for u, v in zero_tolerance.items()) or "nothing"
     return (
         "<ul class='rule'>"
         "<li><b>Interval.</b> Where the paper quotes an interval (a ± half-width, a following "
@@ -180,8 +183,8 @@ def tolerance_rule_html(ratio_tolerance: float = RATIO_TOLERANCE, zero_tolerance
         "Shown: the difference Δ = simulated − paper.</li>"
         "<li><b>Difference.</b> Where the paper value is 0, the quantity is an intercept, or the signs "
         "differ, the comparison is Δ = simulated − paper. A paper 0 means “vanishes on the figure's "
-        f"scale”: the row agrees when |simulated| ≤ {zero} (other units: not judged); opposite signs "
-        "disagree.</li>"
+        f"scale”: the row agrees when |simulated| ≤ {zero}; other units are not judged. Opposite "
+        "signs disagree.</li>"
         f"<li><b>Ratio.</b> Otherwise the comparison is simulated / paper; a row agrees when the ratio "
         f"lies within a factor {ratio_tolerance:g} of 1 (between {1 / ratio_tolerance:.3g} and "
         f"{ratio_tolerance:g}).</li>"
@@ -198,12 +201,14 @@ body { font-family: system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif; ma
 h1 { font-size: 1.35em; margin: 0 0 .3em 0; }
 p, ul { max-width: 70em; line-height: 1.4; }
 ul.rule { padding-left: 1.2em; }
-.summary span { display: inline-block; margin: 0 .6em .4em 0; padding: .15em .55em; border-radius: .8em; }
 table { border-collapse: collapse; width: 100%; }
 th, td { border-bottom: 1px solid #d9dee3; padding: .28em .45em; vertical-align: top; text-align: left; }
 th { position: sticky; top: 0; background: #334e68; color: #fff; font-weight: 600; z-index: 1; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 td.idx { color: #829ab1; text-align: right; }
+td.quantity { min-width: 15em; }
+#only-beyond:checked ~ table tbody tr:not(.disagrees):not(.no-simulated-value) { display: none; }
+label.filter { display: inline-block; margin: .2em 0 .6em 0; cursor: pointer; }
 tr.disagrees td { background: #fde8e8; }
 tr.disagrees td.verdict { color: #9b1c1c; font-weight: 700; }
 tr.no-simulated-value td { background: #fff3cd; }
@@ -211,16 +216,28 @@ tr.agrees td.verdict { color: #046c4e; }
 tr.consumed-by-fit td { background: #eef0f3; font-style: italic; color: #52606d; }
 tr.simulated-only td, tr.not-judged td { color: #52606d; }
 .tag { padding: .05em .4em; border-radius: .5em; font-style: normal; }
-.tag.disagrees, .summary .disagrees { background: #fbd5d5; color: #9b1c1c; }
-.tag.agrees, .summary .agrees { background: #def7ec; color: #046c4e; }
-.tag.consumed, .summary .consumed-by-fit { background: #e4e7eb; color: #3e4c59; }
-.summary .simulated-only, .summary .not-judged { background: #f0f4f8; color: #52606d; }
-.summary .no-simulated-value { background: #fff3cd; color: #8d6708; }
+.tag.disagrees { background: #fbd5d5; color: #9b1c1c; }
+.tag.agrees { background: #def7ec; color: #046c4e; }
+.tag.consumed { background: #e4e7eb; color: #3e4c59; }
 """
 
 
 def _css_class(status: str) -> str:
     return status.replace(" ", "-")
+
+
+_PILL = {AGREES: ("#def7ec", "#046c4e"), DISAGREES: ("#fbd5d5", "#9b1c1c"), CONSUMED: ("#e4e7eb", "#3e4c59"),
+         SIMULATED_ONLY: ("#f0f4f8", "#52606d"), NOT_JUDGED: ("#f0f4f8", "#52606d"), MISSING: ("#fff3cd", "#8d6708")}
+
+
+def summary_html(judged: pd.DataFrame) -> str:
+    """One line of counts per status (inline styles, so it can be placed in another page too)."""
+    counts = judged.status.value_counts()
+    pills = "".join(
+        f"<span class='{_css_class(s)}' style='display:inline-block;margin:0 .5em .3em 0;padding:.1em .5em;"
+        f"border-radius:.8em;background:{_PILL[s][0]};color:{_PILL[s][1]}'>{counts[s]} {html.escape(STATUS_TEXT[s])}"
+        "</span>" for s in STATUS_ORDER if counts.get(s, 0))
+    return f"<p class='summary'>{len(judged)} rows: {pills}</p>"
 
 
 def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
@@ -231,9 +248,7 @@ def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
     ``intro`` is HTML placed under the title (the caller escapes it).
     """
     judged = judge(frame, ratio_tolerance, zero_tolerance)
-    counts = judged.status.value_counts()
-    summary = "".join(f"<span class='{_css_class(s)}'>{counts[s]} {html.escape(STATUS_TEXT[s])}</span>"
-                      for s in STATUS_ORDER if counts.get(s, 0))
+    summary = summary_html(judged)
     head = ["#", "quantity", "paper", "simulated", "simulated vs paper", "tolerance", "unit", "source", "verdict"]
     body = []
     for i, r in judged.iterrows():
@@ -243,7 +258,7 @@ def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
         elif r.status == CONSUMED and ":" in r.note:
             verdict += " — " + r.note.split(":", 1)[1].strip()
         mark = {AGREES: "✓ ", DISAGREES: "✗ ", MISSING: "! "}.get(r.status, "")
-        cells = [f"<td class='idx'>{i + 1}</td>", f"<td>{html.escape(_text(r.quantity))}</td>",
+        cells = [f"<td class='idx'>{i + 1}</td>", f"<td class='quantity'>{html.escape(_text(r.quantity))}</td>",
                  f"<td class='num'>{fmt(r.paper_value)}</td>", f"<td class='num'>{fmt(r.simulated_value)}</td>",
                  f"<td class='num'>{html.escape(r.comparison)}</td>", f"<td>{html.escape(r.tolerance)}</td>",
                  f"<td>{html.escape(_text(r.unit))}</td>", f"<td>{html.escape(_text(r.source))}</td>",
@@ -253,7 +268,9 @@ def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
         "<!doctype html>\n<html lang='en'><head><meta charset='utf-8'>"
         f"<title>{html.escape(title)}</title><style>{_CSS}</style></head><body>"
         f"<h1>{html.escape(title)}</h1>{intro}"
-        f"<p class='summary'>{len(judged)} rows: {summary}</p>"
+        f"<!--summary-->{summary}<!--/summary-->"
         f"<details open><summary><b>How rows are judged</b></summary>{tolerance_rule_html(ratio_tolerance, zero_tolerance)}</details>"
+        "<input type='checkbox' id='only-beyond'> <label class='filter' for='only-beyond'>show only the rows beyond "
+        "tolerance (and those without a simulated value)</label>"
         "<table><thead><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr></thead><tbody>"
         + "\n".join(body) + "</tbody></table></body></html>\n")

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from wahwah.analysis.rb import select_case
 from wahwah.io import scorecard_rows
 
 
@@ -143,17 +144,6 @@ def decoherence_scorecard(t2: pd.DataFrame, vz: pd.DataFrame, coupling: dict) ->
 
 # RB stage (Figs. 3 and S4). EPS from the selected (amplitude-free) fit unless a row names
 # the paper's model; "shortest" t_s: t_b = 2 ns standard, t_b = t_g + 4 ns alternating.
-def _rb_case(eps: pd.DataFrame, target: str, mode: str, target_env: str, other_env: str,
-             target_params: str | None = None, other_params: str | None = None) -> pd.DataFrame:
-    sel = eps[(eps.target == target) & (eps["mode"] == mode) & (eps.target_envelope == target_env)
-              & (eps.other_envelope == other_env)]
-    if target_params:
-        sel = sel[sel.target_parameters == target_params]
-    if other_params:
-        sel = sel[sel.other_parameters == other_params]
-    return sel
-
-
 def _at_shortest(sel: pd.DataFrame, model: str | None = None) -> pd.Series:
     sel = sel[np.isclose(sel.ts_ns, sel.ts_ns.min())]
     return (sel[sel.selected] if model is None else sel[sel.model == model]).iloc[0]
@@ -180,7 +170,7 @@ def rb_scorecard(eps: pd.DataFrame, extrapolation: pd.DataFrame, main_tg: float,
         for target, env, params, name in (("qb", "drag", None, "Qb DRAG"), ("qa", "drag", None, "Qa DRAG"),
                                           ("qa", "wahwah", "paper", "Qa Wah-Wah (Table S3)"),
                                           ("qa", "wahwah", "optimised", "Qa Wah-Wah (optimised)")):
-            sel = _rb_case(at, target, "standard", env, "none", params)
+            sel = select_case(at, target, "standard", env, "none", params)
             sel = sel[sel.selected]
             best = sel.loc[sel.eps.idxmin()]
             rows.append(row(f"minimal standard-RB EPS, {name}, {tag} (t_s = {best.ts_ns:g} ns)",
@@ -195,7 +185,7 @@ def rb_scorecard(eps: pd.DataFrame, extrapolation: pd.DataFrame, main_tg: float,
                             paper[0] if main else np.nan, ex.intercept, "1", "Fig. 3 caption" if main else "Fig. S4"))
             rows.append(row(f"... its 95 % half-width, {name} DRAG, {tag}", paper[1] if main else np.nan,
                             (ex.intercept_ci_high - ex.intercept_ci_low) / 2, "1", "Fig. 3 caption" if main else "Fig. S4"))
-        drag = _rb_case(at, "qb", "alternating", "drag", "drag")
+        drag = select_case(at, "qb", "alternating", "drag", "drag")
         rows.append(row(f"alternating-RB EPS of Qb with Qa DRAG, {tag} (shortest t_s = {drag.ts_ns.min():g} ns)",
                         0.05 if main else np.nan, _at_shortest(drag).eps, "1", src))
         rows.append(row(f"... leakage-model EPS (paper's estimator), {tag}", 0.05 if main else np.nan,
@@ -203,8 +193,8 @@ def rb_scorecard(eps: pd.DataFrame, extrapolation: pd.DataFrame, main_tg: float,
         rows.append(row(f"... leakage-model asymptote A, {tag}", 0.33 if main else np.nan,
                         _at_shortest(drag, "leakage").A, "1", "supplement, RB (at 't_s = 36 ns', see config/README)"))
         for params in ("paper", "optimised"):
-            ww = _rb_case(at, "qb", "alternating", "drag", "wahwah", other_params=params)
-            qa = _rb_case(at, "qa", "alternating", "wahwah", "drag", target_params=params)
+            ww = select_case(at, "qb", "alternating", "drag", "wahwah", other_parameters=params)
+            qa = select_case(at, "qa", "alternating", "wahwah", "drag", target_parameters=params)
             if ww.empty:
                 continue
             label = "Table S3" if params == "paper" else "optimised"
@@ -213,7 +203,7 @@ def rb_scorecard(eps: pd.DataFrame, extrapolation: pd.DataFrame, main_tg: float,
                                 _at_shortest(sel).eps, "1", "abstract: 0.8-1.0 %" if main else "Fig. S4"))
             rows.append(row(f"standard-model asymptote A, Qb alternating with Qa Wah-Wah ({label}), {tag}",
                             0.5 if main else np.nan, _at_shortest(ww, "standard").A, "1", "supplement, RB (0.50 +- 0.05)"))
-        qb = _rb_case(at, "qb", "standard", "drag", "none")
+        qb = select_case(at, "qb", "standard", "drag", "none")
         rows.append(row(f"standard-model asymptote A, Qb standard RB, {tag}", 0.5 if main else np.nan,
                         _at_shortest(qb, "standard").A, "1", "supplement, RB (0.50 +- 0.05)"))
     return scorecard_rows(rows)

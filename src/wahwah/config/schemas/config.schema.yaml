@@ -239,6 +239,14 @@ properties:
       max_iterations: {type: integer, minimum: 1, default: 40}
       optimiser_starts: {type: integer, minimum: 1, default: 3}
       optimiser_max_evals: {type: integer, minimum: 10, default: 200}
+      measured_procedure:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: Fig. S3's measured maps by the experiment's procedure (beta interpolated in f_m), bias point 1, t_g = 16 ns
+        properties:
+          enabled: {type: boolean, default: true}
+          n_phases: {type: integer, minimum: 1, default: 80}
   readout:
     type: object
     additionalProperties: false
@@ -251,3 +259,57 @@ properties:
       buffer_ns: {type: number, minimum: 0, default: 2.0}
       tuneup_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.2}
       beta12_start_ns: {type: number, default: 0.3}
+  speed_map:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      beyond the paper: shortest t_g at which DRAG and optimised Wah-Wah Q_a pulses meet the leakage and
+      gate-error thresholds, against delta (target speed_limit_map; config/README.md, "Speed-limit map")
+    properties:
+      enabled: {type: boolean, default: false, description: "true: rule all builds the map too"}
+      bias_point: {type: integer, default: 1, description: everything but Q_b's f01 as at this bias point}
+      delta_MHz:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: delta / 2pi = f12_b - f01_a, min, min + step, ... <= max
+        properties:
+          min: {type: number, default: -150.0}
+          max: {type: number, default: 150.0}
+          step: {$ref: "#/$defs/positive", default: 10.0}
+      bias_point_deltas: {type: boolean, default: true, description: add the delta of every bias point of the device file}
+      tg_ns:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: gate times min, min + step, ... <= max
+        properties:
+          min: {$ref: "#/$defs/positive", default: 8.0}
+          max: {$ref: "#/$defs/positive", default: 32.0}
+          step: {$ref: "#/$defs/positive", default: 0.5}
+      thetas:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/theta"}
+        default: [pi, pi/2]
+      max_P2b: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
+      max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
+      search: {type: string, enum: [bisect, scan, full], default: bisect}
+      chunks: {type: integer, minimum: 1, default: 2}
+      operating_tg_ns: {$ref: "#/$defs/positive", default: 16.0}
+      landscape:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: coarse (A_m, f_m) grid and optimiser budget of the Wah-Wah search
+        properties:
+          Am_min: {type: number, minimum: -1, maximum: 0, default: -1.0}
+          Am_max: {type: number, minimum: 0, maximum: 1, default: 1.0}
+          n_Am: {type: integer, minimum: 3, default: 11}
+          fm_min_MHz: {type: number, minimum: 0, default: 0.0}
+          fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 150.0}
+          n_fm: {type: integer, minimum: 2, default: 11}
+          optimiser_starts: {type: integer, minimum: 1, default: 1}
+          optimiser_max_evals: {type: integer, minimum: 10, default: 60}
