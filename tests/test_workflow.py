@@ -83,3 +83,21 @@ def test_bad_config_stops_before_any_result(tmp_path):
     with pytest.raises(Exception, match=r"bad\.yaml: key 'numerics\.dt_ns'"):
         snakemake(fresh, configfiles=[bad])
     assert not (fresh / "results").exists()
+
+
+def test_second_device_runs_landscapes_optimum_and_rb(tmp_path):
+    """config/crowded30.yaml (|delta|/2pi = 30 MHz) through the landscape, optimiser and RB stages, smoke size."""
+    import pandas as pd
+
+    fresh = copy_workflow(tmp_path)
+    small = fresh / "small.yaml"
+    small.write_text(yaml.safe_dump({"gate_times_ns": [16], "rb": {"gate_times_ns": [16]},
+                                     "qpt": {"gate_times_ns": [16]}}))
+    built = snakemake(fresh, ["results/tables/wahwah_optima.csv", "results/tables/rb_eps.csv"],
+                      configfiles=[fresh / "config/crowded30.yaml", small])
+    assert {"results/tables/wahwah_optima.csv", "results/tables/rb_eps.csv"} <= built
+    assert '"crowded30"' in (fresh / "results/device/bias1.json").read_text()
+    optima = pd.read_csv(fresh / "results/tables/wahwah_optima.csv")
+    assert (optima.max_P2b_opt <= optima.max_P2b_drag).all()
+    eps = pd.read_csv(fresh / "results/tables/rb_eps.csv")
+    assert set(eps.target) == {"qa", "qb"} and (eps.eps > 0).all()
