@@ -1,6 +1,7 @@
 """Fit every RB decay of one t_g and Pauli set with the paper's models and their SPAM-free forms."""
 
-import numpy as np
+import time
+
 import pandas as pd
 
 from common import logger
@@ -13,6 +14,7 @@ rb = snakemake.params.rb
 arrays, meta = read_arrays(snakemake.input.arrays)
 names = sorted({k.split("#")[0] for k in arrays})
 frames = []
+start = time.perf_counter()
 for i, name in enumerate(names):
     n, f = arrays[f"{name}#n_pi2"], arrays[f"{name}#fidelity"]
     fits = fit_case(n, f, rb["bootstrap_resamples"], rb["seed"] + i)
@@ -23,7 +25,9 @@ for i, name in enumerate(names):
         fits.insert(list(key).index(col), col, value)
     frames.append(fits.assign(**rates))
     sel = fits[fits.selected].iloc[0]
-    log.info("%s: %s eps=%.4g [%.4g, %.4g] A=%.3g", name, sel.model, sel.eps, sel.eps_ci_low, sel.eps_ci_high, sel.A)
+    elapsed = time.perf_counter() - start
+    log.info("[%d/%d] %s: %s eps=%.4g [%.4g, %.4g] A=%.3g (%.0f s, about %.0f s left)", i + 1, len(names), name,
+             sel.model, sel.eps, sel.eps_ci_low, sel.eps_ci_high, sel.A, elapsed, elapsed / (i + 1) * (len(names) - i - 1))
 out = pd.concat(frames, ignore_index=True)
 for col in ("tg_ns", "tb_ns", "ts_ns"):
     out[col] = out[col].astype(float)
