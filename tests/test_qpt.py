@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from wahwah.analysis.qpt import (design_matrix, exact_transfer_matrix, f_gate, invert_cptp, invert_lsq, leaked)
-from wahwah.experiments.qpt import (PREPARATIONS, PRE_ROTATIONS, QbPulses, ideal_unitary, qpt_bases, simulate_qpt)
+from wahwah.experiments.qpt import PREPARATIONS, PRE_ROTATIONS, ideal_unitary, qpt_bases, simulate_qpt
+from wahwah.experiments.readout import TransmonPulses
 from wahwah.experiments.rb_sequences import PULSE, ideal_gate
 from wahwah.physics.decoherence import Noise
 from wahwah.physics.engine import ideal_gate_superops, open_system
@@ -103,7 +104,7 @@ def ideal_chain(device):
             block = slice(0, 2) if kind == "01" else slice(1, 3)
             u[block, block] = ideal_gate(PULSE, 0.0, angle)
             gates[(kind, theta)] = ideal_gate_superops(system, carrier, u, 16.0)
-    return system, QbPulses(gates, {k: 0.0 for k in gates})
+    return system, TransmonPulses("qb", gates, {k: 0.0 for k in gates})
 
 
 def test_simulated_protocol_inverts_to_the_exact_process(ideal_chain):

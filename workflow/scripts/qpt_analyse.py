@@ -1,5 +1,7 @@
 """Tomography of idling Q_b at one t_g: readout with shot noise, inversions and the true-idling model."""
 
+from dataclasses import replace
+
 import numpy as np
 import pandas as pd
 
@@ -9,6 +11,7 @@ from wahwah.config.devicefile import load_device_file
 from wahwah.experiments.qpt import PREPARATIONS, PRE_ROTATIONS, ideal_unitary
 from wahwah.experiments.rb_sequences import seed_for
 from wahwah.io import read_arrays, write_table
+from wahwah.physics.decoherence import gaussian_tphi_us
 from wahwah.physics.device import resolve
 from wahwah.physics.readout import readout_model
 
@@ -23,8 +26,8 @@ ro = ro[ro.transmon == "qb"]
 beta_cal = np.array([[ro[(ro.quadrature == q) & (ro.level == j)].beta_calibrated.iloc[0] for j in range(3)]
                      for q in ("I", "Q")])
 t2 = pd.read_csv(snakemake.input.t2).set_index("transmon").loc["qb"]
-t1 = device.transmons["qb"].T1_us
-tphi = t2.T2_ramsey_us / np.sqrt(1 - t2.T2_ramsey_us / (2 * t1))  # from the simulated Ramsey fit (1/e time)
+qb = device.transmons["qb"]
+t1, tphi = qb.T1_us, gaussian_tphi_us(replace(qb, T2_ramsey_us=t2.T2_ramsey_us))  # T_phi of the simulated Ramsey
 model = idle_model(np.asarray(qpt["t_idle_us"]), t1, tphi)
 arrays, _ = read_arrays(snakemake.input.raw)
 t_idle = arrays["t_idle_ns"]

@@ -7,8 +7,8 @@ import numpy as np
 import pandas as pd
 
 from common import logger, open_system_of
-from wahwah.control.gateset import select_gate
-from wahwah.experiments.qpt import qa_train, qb_pulses, simulate_qpt
+from wahwah.experiments.qpt import qa_train, simulate_qpt
+from wahwah.experiments.readout import pulse_specs, superops_of
 from wahwah.experiments.rb_sequences import draw_sequences, n_max_for, seed_for
 from wahwah.experiments.virtualz import with_coupling
 from wahwah.io import write_arrays
@@ -20,11 +20,8 @@ tg = float(snakemake.wildcards.tg)
 coupling = json.load(open(snakemake.input.coupling))["used"]
 system = with_coupling(open_system_of(snakemake, rb["bias_point"]), "qb", "qa", coupling)
 gates = pd.read_csv(snakemake.input.gates)
-rows01 = {th: select_gate(gates, tg_ns=tg, target="qb", envelope="drag", theta=th, parameters=rb["drag_parameters"])
-          for th in ("pi", "pi/2")}
-p12 = pd.read_csv(snakemake.input.pulses12)
-rows12 = {th: select_gate(p12, tg_ns=tg, target="qb", theta=th) for th in ("pi", "pi/2")}
-pulses = qb_pulses(system, rows01, rows12, s["cache_dir"])
+specs = pulse_specs(gates, pd.read_csv(snakemake.input.pulses12), "qb", tg, rb["drag_parameters"])
+pulses = superops_of(system, "qb", specs, s["cache_dir"])
 rb_gates = pd.read_csv(snakemake.input.rb_gates)
 t_idle = 1e3 * np.asarray(qpt["t_idle_us"])
 n_max = n_max_for(t_idle.max() + tg + qpt["tb_ns"], tg, qpt["tb_ns"]) + 1

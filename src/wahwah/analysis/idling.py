@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wahwah.analysis.qpt import f1_f2, transfer_matrix
+from wahwah.analysis.qpt import f1_f2, idle_model, transfer_matrix
 from wahwah.experiments.idling import idle_channels
 from wahwah.physics.decoherence import gaussian_tphi_us
 from wahwah.physics.engine import OpenSystem
@@ -20,9 +20,8 @@ def idle_fidelities(system: OpenSystem, transmon: str, times_us: np.ndarray) -> 
     rows = []
     for t, channel in zip(times_us, idle_channels(system, transmon, times_us)):
         f1, f2 = f1_f2(transfer_matrix(channel, system.levels))
-        m1 = 0.5 * (1 + np.exp(-t / tr.T1_us))
-        m2 = np.exp(-t / (2 * tr.T1_us) - (t / tphi) ** 2)
-        for q, sim, model in (("F1", f1, m1), ("F2", f2, m2), ("F_gate", (f1 + f2 + 1) / 3, (m1 + m2 + 1) / 3)):
+        m = idle_model(np.asarray(t), tr.T1_us, tphi)
+        for q, sim, model in (("F1", f1, m["F1"]), ("F2", f2, m["F2"]), ("F_gate", (f1 + f2 + 1) / 3, m["F_gate"])):
             rows.append({"transmon": transmon, "t_idle_us": t, "quantity": q, "simulated": sim, "model": model,
                          "T1_us": tr.T1_us, "Tphi_us": tphi})
     return pd.DataFrame(rows)

@@ -21,7 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from wahwah.control.gateset import gate_from_row, row_superops
+from wahwah.control.gateset import gate_from_row
+from wahwah.experiments.readout import TransmonPulses
 from wahwah.experiments.rb_sequences import PULSE, VIRTUAL_Z, Sequences, ideal_gate
 from wahwah.physics.engine import Batch, GateSuperops, OpenSystem, gate_superops
 from wahwah.physics.superop import vec
@@ -71,19 +72,9 @@ def to_tomography_frame(rho: np.ndarray, offset_rad_ns: float, t_ns: float) -> n
     return w[:, None] * rho * w.conj()[None, :]
 
 
-@dataclass(frozen=True)
-class QbPulses:
-    """Q_b's pulses for tomography: 01 (carrier qb) and 12 (carrier qb12) pi and pi/2 GateSuperops.
-
-    gates[(kind, theta)] with theta "pi" or "pi/2"; own[(kind, theta)]: the gate's own virtual Z (rad).
-    """
-
-    gates: dict
-    own: dict
-
-    @staticmethod
-    def key(kind: str, theta: float) -> tuple[str, str]:
-        return kind, "pi" if np.isclose(theta, np.pi) else "pi/2"
+def _key(kind: str, theta: float) -> tuple[str, str]:
+    """The readout stage's pulse key (transition, "pi" | "pi/2") of a rotation by ``theta`` rad."""
+    return kind, "pi" if np.isclose(theta, np.pi) else "pi/2"
 
 
 @dataclass(frozen=True)
@@ -120,13 +111,13 @@ class _Trunk:
         b.idle(t_ns - b.t)
         return _Trunk(b, self.seq_of, self.frame_b.copy())
 
-    def rotate(self, pulses: QbPulses, steps: tuple) -> tuple[Batch, np.ndarray]:
+    def rotate(self, pulses: TransmonPulses, steps: tuple) -> tuple[Batch, np.ndarray]:
         """A copy after the Q_b pulses ``steps`` (with the frame and each gate's own virtual Z)."""
         b, frame = self.batch.copy(), self.frame_b.copy()
         for kind, theta, phase in steps:
-            key = QbPulses.key(kind, theta)
+            key = _key(kind, theta)
             b.pulse(pulses.gates[key], phase + frame)
-            frame = frame + pulses.own[key]
+            frame = frame + pulses.virtual_z[key]
         return b, frame
 
 
@@ -139,7 +130,7 @@ def _qa_frames(train: QaTrain, j: int, frame_a: np.ndarray) -> np.ndarray:
         "pi/2" if half else "pi"], 0.0)
 
 
-def simulate_qpt(system: OpenSystem, pulses: QbPulses, t_idle_ns: np.ndarray, train: QaTrain | None = None,
+def simulate_qpt(system: OpenSystem, pulses: TransmonPulses, t_idle_ns: np.ndarray, train: QaTrain | None = None,
                  levels_out: int = 3) -> dict:
     """Tomography data of Q_b idling for each t_i (ns), per sequence of Q_a (one for true idling).
 
@@ -158,7 +149,7 @@ def simulate_qpt(system: OpenSystem, pulses: QbPulses, t_idle_ns: np.ndarray, tr
     which = np.tile([-1 if not s else (0 if np.isclose(s[0][1], np.pi) else 1) for s in PREPARATIONS.values()], n_seq)
     phase = np.tile([s[0][2] if s else 0.0 for s in PREPARATIONS.values()], n_seq)
     prep.pulse_select([pulses.gates[("01", "pi")], pulses.gates[("01", "pi/2")]], which, phase)
-    own = np.where(which == 0, pulses.own[("01", "pi")], np.where(which == 1, pulses.own[("01", "pi/2")], 0.0))
+    own = np.where(which == 0, pulses.virtual_z[("01", "pi")], np.where(which == 1, pulses.virtual_z[("01", "pi/2")], 0.0))
     exact = Batch(system, "qb", ground, n_seq * 4)
     exact.v = np.repeat(exact_inputs(d)[None], n_seq, axis=0).reshape(n_seq * 4, 1, d * d).repeat(
         len(system.weights["qb"]), axis=1)
@@ -224,22 +215,6 @@ def _undo_frame(rho: np.ndarray, frame: np.ndarray) -> np.ndarray:
 def exact_inputs(levels: int) -> np.ndarray:
     """vec of the supplement's input basis P2_q embedded in ``levels`` (4, d^2): the exact channel's inputs."""
     return np.array([vec(q) for q in qpt_bases(levels)[0]])
-
-
-def qb_pulses(system: OpenSystem, rows01: dict, rows12: dict, cache_dir=None) -> QbPulses:
-    """Q_b's tomography pulses from gates-table rows (``rows01[theta]``) and 1-2 pulse-table rows (``rows12``).
-
-    Own virtual Zs: the 01 gates' (``virtual_z_rad``); the 12 pulses' are not tracked (they are always the
-    last pulse before the readout, whose populations no z rotation changes).
-    """
-    gates, own = {}, {}
-    for theta, r in rows01.items():
-        gates[("01", theta)] = row_superops(system, r, cache_dir)
-        own[("01", theta)] = float(r["virtual_z_rad"])
-    for theta, r in rows12.items():
-        gates[("12", theta)] = gate_superops(system, *gate_from_row(r), str(r["carrier"]), cache_dir)
-        own[("12", theta)] = 0.0
-    return QbPulses(gates, own)
 
 
 def qa_train(system: OpenSystem, rows: pd.DataFrame, sequences: Sequences, tb_ns: float, compensate: bool = True,

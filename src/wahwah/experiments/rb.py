@@ -175,9 +175,9 @@ def rb_cases(drag_parameters: str, wahwah_parameters: list[str]) -> list[Case]:
     """Standard RB of Q_a (DRAG, Wah-Wah per parameter set) and Q_b (DRAG); alternating RB of each
     Q_a pulse kind with Q_b DRAG (Q_a first), which benchmarks both transmons at once."""
     qa = [("qa", "drag", drag_parameters)] + [("qa", "wahwah", p) for p in wahwah_parameters]
-    qb = ("qb", "drag", drag_parameters)
-    return ([Case("standard", (d,)) for d in qa] + [Case("standard", (qb,))]
-            + [Case("alternating", (d, qb)) for d in qa])
+    baseline = qb_baseline_case(drag_parameters)
+    return ([Case("standard", (d,)) for d in qa] + [baseline]
+            + [Case("alternating", (d, baseline.drives[0])) for d in qa])
 
 
 def buffers(mode: str, tg_ns: float, settings: dict) -> np.ndarray:
