@@ -15,6 +15,7 @@ import pandas as pd
 from wahwah.analysis.rb import select_case
 
 NAMES = {"qa": r"$Q_a$", "qb": r"$Q_b$"}
+ENVELOPES = {"drag": "DRAG", "wahwah": "Wah-Wah"}
 # (target, mode, target envelope/parameters, other envelope/parameters) -> label, colour, marker
 SERIES = {
     "qb": [(("standard", "drag", "none", "none"), "no $Q_a$ pulses", "#1f77b4", "o"),
@@ -120,7 +121,7 @@ def plot_decays(decays: pd.DataFrame, eps: pd.DataFrame):
             ax.plot(n, curve, ls=ls, color=color, lw=1.6 if r.selected else 0.9,
                     label=f"{r.model}: EPS {100 * r.eps:.2f} %, A {r.A:.2f}" + (" (used)" if r.selected else ""))
         ax.axhline(1 / 3, color="0.6", lw=0.6, ls=":")
-        ax.set_title(f"{NAMES[target]}, {spec[0]}" + (f", $Q_a$ {spec[2]}" if spec[2] != "none" else "")
+        ax.set_title(f"{NAMES[target]}, {spec[0]}" + (f", $Q_a$ {ENVELOPES[spec[2]]}" if spec[2] != "none" else "")
                      + f", $t_s$ = {d.ts_ns.iloc[0]:g} ns", fontsize=8)
         ax.set_xlabel(r"$N_{\pi/2}$")
         ax.legend(frameon=False, fontsize=5.5)
