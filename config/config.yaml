@@ -159,3 +159,47 @@ speed_map:                      # beyond the paper: shortest t_g meeting the thr
   operating_tg_ns: 16.0         # the paper's operating t_g, marked on the figure
   landscape: {Am_min: -1.0, Am_max: 1.0, n_Am: 11, fm_min_MHz: 0.0, fm_max_MHz: 150.0, n_fm: 11,
               optimiser_starts: 1, optimiser_max_evals: 60}   # coarse grid + Nelder-Mead of the Wah-Wah search
+
+model: supplement               # supplement: the paper's model; calibrated: every stage with the inference's posterior mean
+                                # (needs results/inference/calibrated_device.yaml from a default run first)
+
+inference:                      # calibrate the uncertain couplings on Figs. 2, S2, S3, Table S3 and the phases (config/README.md, "Inference")
+  enabled: true                 # false: no inference stage (and no predictions, sensitivity or calibrated column)
+  # Priors: centre = the device file's value (the supplement's); width = 1 sd, argued in config/README.md.
+  parameters:
+    - {name: lambda1_b, width: 0.15}               # omega_01^a drive on Q_b 0-1 (0.5): filter-function estimate, 30 %
+    - {name: lambda2_b, width: 0.36}               # omega_01^a drive on Q_b 1-2 (1.2): filter-function estimate, 30 %
+    - {name: lambda2_a, width: 0.72}               # omega_01^a drive on Q_a 1-2 (2.4): 30 %
+    - {name: lambda1_qb_drive_on_qa, width: 0.5}   # omega_01^b drive on Q_a 0-1 (Rabi-derived 1.0): 50 %
+    - {name: lambda2_qb_drive_on_qb, width: 0.625}  # omega_01^b drive on Q_b 1-2 (Rabi-derived 1.25): 50 %
+    - {name: delta_offset_MHz, width: 10.0}        # Q_b f12 offset (0): the paper's frequencies disagree by 10 MHz
+  # Training data: value, 1-sd uncertainty and where it comes from (config/README.md, "Inference").
+  observations:
+    - {name: fig2_drag_pi_leaked_fraction, value: 0.5, sigma: 0.1, source: "main text: ~50 % of P1b leaks (SPAM few %, read-off)"}
+    - {name: fig2_wahwah_pi_P2b, value: 0.0, sigma: 0.03, source: "Fig. 2d: all population returns (SPAM few %)"}
+    - {name: fig2_drag_pi_P2a, value: 0.0, sigma: 0.03, source: "Fig. 2b: no internal leakage within SPAM"}
+    - {name: fig2_wahwah_pi_P2a, value: 0.0, sigma: 0.03, source: "Fig. 2b: no internal leakage within SPAM"}
+    - {name: figS2_wahwah_pi2_P2b, value: 0.0, sigma: 0.03, source: "Fig. S2b: population returns (SPAM few %)"}
+    - {name: figS3_pi_max_P2b, value: 0.0, sigma: 0.03, source: "Fig. S3a: Table S3's pi point at the valley bottom (SPAM)"}
+    - {name: figS3_pi2_max_P2b, value: 0.0, sigma: 0.03, source: "Fig. S3c: Table S3's pi/2 point at the valley bottom (SPAM)"}
+    - {name: bias2_wahwah_pi_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 2 (data not shown)"}
+    - {name: bias2_wahwah_pi2_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 2 (data not shown)"}
+    - {name: bias3_wahwah_pi_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 3 (data not shown)"}
+    - {name: bias3_wahwah_pi2_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 3 (data not shown)"}
+    - {name: phase_qb_wahwah_pi_deg, value: 38.0, sigma: 1.0, source: "main text: 38 deg per pi (integer degrees, echo read-out through SPAM)"}
+    - {name: phase_qb_wahwah_pi2_deg, value: 8.2, sigma: 0.5, source: "main text: 8.2 deg per pi/2"}
+    - {name: phase_qa_drag_pi_deg, value: 9.3, sigma: 0.5, source: "main text: 9.3 deg per pi"}
+    - {name: phase_qa_drag_pi2_deg, value: 2.5, sigma: 0.5, source: "main text: 2.5 deg per pi/2"}
+    - {name: beta_qa_drag_tg16_ns, value: 0.6, sigma: 0.1, source: "Table S3: Q_a DRAG beta, manual tune-up"}
+    - {name: beta_qb_drag_tg16_ns, value: 0.7, sigma: 0.1, source: "Table S3: Q_b DRAG beta, manual tune-up"}
+  fit: {sobol_points: 32, box: 2.5, starts: 3, max_nfev: 30, seed: 2013, importance_draws: 64}
+  profile: {parameter: lambda2_b, points: 9, span: 2.5, max_nfev: 8}   # the likelihood profile along one parameter
+  predictive:                   # posterior-predictive RB and QPT at t_g = tg_ns (config/README.md, "Inference")
+    tg_ns: 16
+    draws: 8                    # posterior draws at reduced counts (the 68 % intervals), beside the full posterior mean
+    seed: 2016
+    chunks: 2                   # jobs the members are spread over
+    rb_sequences: 8             # of the RB stage's sequences (the first ones), per reduced member
+    standard_tb_points: 4       # first t_b of rb.standard per reduced member (the intercept)
+    qpt_sequences: 4            # of tomography's Q_a sequences, per reduced member
+    qpt_t_idle_us: [0.1, 0.2, 0.3, 0.5, 1.0]

@@ -11,7 +11,8 @@ sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 LIBRARY = Path(workflow.basedir) / "src" / "wahwah"
 
 from snakemake.exceptions import WorkflowError
-from wahwah.config.configtools import ConfigError
+from wahwah.config.configtools import ConfigError, file_setting
+from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.config.runconfig import validate_run_config
 from wahwah.sources import dependency_files
 
@@ -25,8 +26,22 @@ def configfiles_by_precedence():
     return [str(Path(f).relative_to(here)) if Path(f).is_relative_to(here) else f for f in files]
 
 
+# `model: calibrated` runs every stage on the inference stage's posterior-mean device file (from an
+# earlier run of the default model); the inference stage itself always fits the supplement's model.
+CALIBRATED_DEVICE = "results/inference/calibrated_device.yaml"
+SUPPLEMENT_DEVICE = {"device": config.get("device"), "device_overrides": config.get("device_overrides", {})}
+if config.get("model") == "calibrated":
+    if not Path(CALIBRATED_DEVICE).is_file():
+        where = file_setting(["model"], configfiles_by_precedence(), "config/config.yaml")
+        raise WorkflowError(f"invalid configuration: {where}: key 'model': 'calibrated' needs {CALIBRATED_DEVICE}, "
+                            "the inference stage's output; build it first with the default model "
+                            "(snakemake --cores 2 results/tables/inference.csv); allowed: supplement, calibrated")
+    config["device"], config["device_overrides"] = CALIBRATED_DEVICE, {}
+
 try:
     RUN, DEVICE_RAW = validate_run_config(config, configfiles_by_precedence())
+    if RUN["inference"]["enabled"]:
+        check_inference_config(RUN, configfiles_by_precedence())
 except ConfigError as exc:
     raise WorkflowError(f"invalid configuration: {exc}") from None
 config.update(RUN)

@@ -590,6 +590,19 @@ def calibrate_amplitude(propagate, theta: float, x0, tol: float = 1e-7, max_iter
     return BatchCalibration(x, np.full(n, np.nan), u, f, converged, iterations)
 
 
+def calibrate_fixed_beta(panel: Panel, env: Envelopes, beta_ns, x0) -> BatchCalibration:
+    """A_theta of the pulses of ``env`` on the panel's target at fixed beta (ns), from x0 = A / A_est.
+
+    :func:`calibrate_amplitude` with the panel's tolerance; the amplitude is ``x * env.first_estimate``.
+    """
+    est, beta = env.first_estimate, np.asarray(beta_ns, float)
+
+    def propagate(index, x):
+        return propagators(panel.op_a, env, index, x * est[index], beta[index], qubit_block=True)
+
+    return calibrate_amplitude(propagate, panel.theta, np.asarray(x0, float), tol=panel.tol, max_iter=panel.max_iter)
+
+
 def boundary_beta(fm_MHz: np.ndarray, grid: dict) -> np.ndarray:
     """beta (ns) of the measured maps: at each A_m, linear in f_m between the calibrated betas of the f_m range's ends.
 
@@ -637,11 +650,7 @@ def measured_procedure(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: d
         return out
     env = envelopes(panel, A.ravel()[ok], F.ravel()[ok])
     est, beta = env.first_estimate, out["beta_ns"].ravel()[ok]
-
-    def propagate(index, x):
-        return propagators(panel.op_a, env, index, x * est[index], beta[index], qubit_block=True)
-
-    cal = calibrate_amplitude(propagate, panel.theta, grid["x"].ravel()[ok], tol=panel.tol, max_iter=panel.max_iter)
+    cal = calibrate_fixed_beta(panel, env, beta, grid["x"].ravel()[ok])
     angle = rotation_angles(cal.u)
     flat = {k: v.reshape(-1) for k, v in out.items()}  # views
     for key, value in (("A_theta_MHz", cal.x * est * MHZ_PER_RAD_NS), ("x", cal.x), ("gate_error", cal.gate_error),

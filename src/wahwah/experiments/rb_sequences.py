@@ -90,6 +90,12 @@ class Sequences:
         cut = {k: v[:, : n_max + 1] for k, v in self.__dict__.items() if isinstance(v, np.ndarray) and v.ndim == 2}
         return Sequences(**{**self.__dict__, **cut})
 
+    def subset(self, count: int) -> "Sequences":
+        """``count`` of the sequences, evenly spread over the list (so over the trains)."""
+        index = np.unique(np.linspace(0, self.n_sequences - 1, min(count, self.n_sequences)).round().astype(int))
+        return Sequences(**{**self.__dict__, **{k: v[index] for k, v in self.__dict__.items()
+                                                if isinstance(v, np.ndarray)}})
+
 
 def _draw(rng: np.random.Generator, choices: list, size) -> tuple[np.ndarray, np.ndarray]:
     """(gate codes, phases) drawn from ``choices`` (with probabilities as 4th entries, else uniform)."""

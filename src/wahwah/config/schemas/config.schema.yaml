@@ -313,3 +313,78 @@ properties:
           n_fm: {type: integer, minimum: 2, default: 11}
           optimiser_starts: {type: integer, minimum: 1, default: 1}
           optimiser_max_evals: {type: integer, minimum: 10, default: 60}
+  model:
+    type: string
+    enum: [supplement, calibrated]
+    default: supplement
+    description: >-
+      supplement: the paper's model; calibrated: every stage with the inference stage's posterior-mean device
+      (results/inference/calibrated_device.yaml, from an earlier default run)
+  inference:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: calibration of the uncertain couplings on the training data (config/README.md, "Inference")
+    properties:
+      enabled: {type: boolean, default: true}
+      parameters:
+        type: array
+        minItems: 1
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, width]
+          properties:
+            name: {type: string}
+            width: {$ref: "#/$defs/positive", description: 1-sd prior width in the parameter's unit}
+      observations:
+        type: array
+        minItems: 1
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, value, sigma, source]
+          properties:
+            name: {type: string}
+            value: {type: number}
+            sigma: {$ref: "#/$defs/positive", description: 1-sd uncertainty in the observable's unit}
+            source: {type: string}
+      fit:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          sobol_points: {type: integer, minimum: 1, default: 32}
+          box: {$ref: "#/$defs/positive", default: 2.5, description: global stage covers |z| <= box prior widths}
+          starts: {type: integer, minimum: 1, default: 3}
+          max_nfev: {type: integer, minimum: 1, default: 30}
+          seed: {type: integer, default: 2013}
+          importance_draws: {type: integer, minimum: 2, default: 64}
+      profile:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          parameter: {type: string, default: lambda2_b}
+          points: {type: integer, minimum: 3, default: 9}
+          span: {$ref: "#/$defs/positive", default: 2.5, description: profile over centre +- span prior widths}
+          max_nfev: {type: integer, minimum: 1, default: 8}
+      predictive:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          tg_ns: {$ref: "#/$defs/positive", default: 16.0}
+          draws: {type: integer, minimum: 2, default: 8}
+          seed: {type: integer, default: 2016}
+          chunks: {type: integer, minimum: 1, default: 2}
+          rb_sequences: {type: integer, minimum: 2, default: 8}
+          standard_tb_points: {type: integer, minimum: 2, default: 4}
+          qpt_sequences: {type: integer, minimum: 1, default: 4}
+          qpt_t_idle_us:
+            type: array
+            minItems: 2
+            items: {type: number, minimum: 0}
+            default: [0.1, 0.2, 0.3, 0.5, 1.0]
