@@ -130,32 +130,37 @@ def _qa_frames(train: QaTrain, j: int, frame_a: np.ndarray) -> np.ndarray:
         "pi/2" if half else "pi"], 0.0)
 
 
-def simulate_qpt(system: OpenSystem, pulses: TransmonPulses, t_idle_ns: np.ndarray, train: QaTrain | None = None,
-                 levels_out: int = 3) -> dict:
+def simulate_qpt(system: OpenSystem, pulses: TransmonPulses | None, t_idle_ns: np.ndarray,
+                 train: QaTrain | None = None, levels_out: int = 3, prep_ns: float | None = None) -> dict:
     """Tomography data of Q_b idling for each t_i (ns), per sequence of Q_a (one for true idling).
 
     Returns ``populations`` (n_seq, n_t, 15, 6, levels_out) after preparation U_n, idle and
     pre-rotation V_m (levels >= levels_out - 1 counted as the last: the readout sees them as |2>),
     ``channel_out`` (n_seq, n_t, 4, d, d): the states the supplement's input basis P2_q (set at the
     end of the preparation slot) evolves into, in the tomography frame (the exact process), and
-    ``t_idle_ns``.
+    ``t_idle_ns``. ``pulses`` None: the exact process only (no ``populations``), its preparation
+    slot ``prep_ns`` long (the Q_b pulses' t_g).
     """
     n_seq = 1 if train is None else train.sequences.n_sequences
-    d, tg = system.levels, pulses.gates[("01", "pi")].tg_ns
+    d = system.levels
+    tg = pulses.gates[("01", "pi")].tg_ns if pulses is not None else float(prep_ns)
     ground = np.zeros(d)
     ground[0] = 1.0
     n_prep = len(PREPARATIONS)
-    prep = Batch(system, "qb", ground, n_seq * n_prep)
-    which = np.tile([-1 if not s else (0 if np.isclose(s[0][1], np.pi) else 1) for s in PREPARATIONS.values()], n_seq)
-    phase = np.tile([s[0][2] if s else 0.0 for s in PREPARATIONS.values()], n_seq)
-    prep.pulse_select([pulses.gates[("01", "pi")], pulses.gates[("01", "pi/2")]], which, phase)
-    own = np.where(which == 0, pulses.virtual_z[("01", "pi")], np.where(which == 1, pulses.virtual_z[("01", "pi/2")], 0.0))
     exact = Batch(system, "qb", ground, n_seq * 4)
     exact.v = np.repeat(exact_inputs(d)[None], n_seq, axis=0).reshape(n_seq * 4, 1, d * d).repeat(
         len(system.weights["qb"]), axis=1)
     exact.t = tg
-    trunks = [_Trunk(prep, np.repeat(np.arange(n_seq), n_prep), own),
-              _Trunk(exact, np.repeat(np.arange(n_seq), 4), np.zeros(n_seq * 4))]
+    trunks = [_Trunk(exact, np.repeat(np.arange(n_seq), 4), np.zeros(n_seq * 4))]
+    if pulses is not None:
+        prep = Batch(system, "qb", ground, n_seq * n_prep)
+        which = np.tile([-1 if not s else (0 if np.isclose(s[0][1], np.pi) else 1) for s in PREPARATIONS.values()],
+                        n_seq)
+        phase = np.tile([s[0][2] if s else 0.0 for s in PREPARATIONS.values()], n_seq)
+        prep.pulse_select([pulses.gates[("01", "pi")], pulses.gates[("01", "pi/2")]], which, phase)
+        own = np.where(which == 0, pulses.virtual_z[("01", "pi")],
+                       np.where(which == 1, pulses.virtual_z[("01", "pi/2")], 0.0))
+        trunks.append(_Trunk(prep, np.repeat(np.arange(n_seq), n_prep), own))
     frame_a = np.zeros(n_seq)
     slot = None if train is None else train.pi.tg_ns + train.tb_ns
     done, pops, outs = 0, [], []
@@ -169,17 +174,21 @@ def simulate_qpt(system: OpenSystem, pulses: TransmonPulses, t_idle_ns: np.ndarr
             frame_a = _qa_frames(train, done, frame_a)
             done += 1
         here = [trunk.after_idle(tg + t_i) for trunk in trunks]  # branches: the trunk goes on with Q_a's pulses
-        per_v = []
-        for steps in PRE_ROTATIONS.values():
-            b, _ = here[0].rotate(pulses, steps)
-            p = b.populations()
-            p = np.concatenate([p[:, : levels_out - 1], p[:, levels_out - 1:].sum(axis=1, keepdims=True)], axis=1)
-            per_v.append(p.reshape(n_seq, n_prep, levels_out))
-        pops.append(np.stack(per_v, axis=1))
-        rho = np.einsum("m,nmi->ni", system.weights["qb"], here[1].batch.v).reshape(n_seq * 4, d, d).swapaxes(-1, -2)
-        rho = _undo_frame(rho, here[1].frame_b).reshape(n_seq, 4, d, d)
+        if pulses is not None:
+            per_v = []
+            for steps in PRE_ROTATIONS.values():
+                b, _ = here[1].rotate(pulses, steps)
+                p = b.populations()
+                p = np.concatenate([p[:, : levels_out - 1], p[:, levels_out - 1:].sum(axis=1, keepdims=True)], axis=1)
+                per_v.append(p.reshape(n_seq, n_prep, levels_out))
+            pops.append(np.stack(per_v, axis=1))
+        rho = np.einsum("m,nmi->ni", system.weights["qb"], here[0].batch.v).reshape(n_seq * 4, d, d).swapaxes(-1, -2)
+        rho = _undo_frame(rho, here[0].frame_b).reshape(n_seq, 4, d, d)
         outs.append(to_tomography_frame(rho, offset, tg + t_i))
-    return {"t_idle_ns": times, "populations": np.stack(pops, axis=1), "channel_out": np.stack(outs, axis=1)}
+    out = {"t_idle_ns": times, "channel_out": np.stack(outs, axis=1)}
+    if pulses is not None:
+        out["populations"] = np.stack(pops, axis=1)
+    return out
 
 
 def _embed(m: np.ndarray, levels: int) -> np.ndarray:
