@@ -136,6 +136,10 @@ qpt:                            # process tomography of idling Q_b, Figs. 4 and 
   bootstrap_resamples: 200      # resamples of the 64 sequences for the F_gate intervals
   wahwah_parameters: [paper, optimised]
   heatmap_t_idle_us: 1.0        # t_i of the transfer-matrix heat maps (figure qpt_ptm)
+  budget:                       # error budget of the QPT shortfall to true idling (config/README.md, "QPT budget")
+    gate_times_ns: [16]         # t_g of the budget (each in qpt.gate_times_ns); about 3 s each
+    t_idle_us: [0.1, 0.25, 0.5, 1.0]
+    variants: [full, no_noise, exact_virtual_z, no_qb_frequency_noise, no_qb_white_dephasing, no_qb_relaxation]
 
 readout:                        # dispersive readout, beta calibration, 1-2 pulses, tune-up (config/README.md, "Readout")
   tg_ns: 16                     # t_g of the preparation and tune-up pulses (one of gate_times_ns); at rb.bias_point

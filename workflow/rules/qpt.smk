@@ -105,3 +105,51 @@ localrules:
 SCORECARD_PARTS.append("results/tables/scorecard/qpt.csv")
 ALL_TARGETS.extend(["results/tables/qpt.csv", "results/qpt/ptm.csv"])
 ALL_TARGETS.extend(expand("results/figures/{fig}.{ext}", fig=["fig4", "figS5", "qpt_ptm"], ext=["pdf", "png", "csv"]))
+
+
+QPT_BUDGET = QPT["budget"]
+
+
+rule qpt_budget:
+    input:
+        correlation=NOISE_FIT,
+        rb_gates=[f"results/rb/gates/tg{float(t):g}.csv" for t in QPT_BUDGET["gate_times_ns"]],
+        coupling=RB_COUPLING,
+        code=src("experiments/qpt_budget", "analysis/qpt_budget"),
+    output:
+        "results/tables/qpt_budget.csv",
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        numerics=RUN["numerics"],
+        settings=DEC,
+        qpt=QPT,
+        rb=RB,
+    log:
+        "results/logs/qpt/budget.log",
+    benchmark:
+        "results/benchmarks/qpt_budget.tsv"
+    script:
+        "../scripts/qpt_budget.py"
+
+
+rule fig_qpt_budget:
+    input:
+        budget="results/tables/qpt_budget.csv",
+        code=src("figures/qpt"),
+    output:
+        pdf="results/figures/qpt_budget.pdf",
+        png="results/figures/qpt_budget.png",
+        csv="results/figures/qpt_budget.csv",
+    log:
+        "results/logs/figures/qpt_budget.log",
+    script:
+        "../scripts/fig_qpt.py"
+
+
+localrules:
+    fig_qpt_budget,
+
+
+ALL_TARGETS.append("results/tables/qpt_budget.csv")
+ALL_TARGETS.extend(expand("results/figures/qpt_budget.{ext}", ext=["pdf", "png", "csv"]))

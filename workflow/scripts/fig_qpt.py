@@ -1,4 +1,6 @@
-"""Render fig4, figS5 or qpt_ptm from the tomography tables, with the plotted data as CSV."""
+"""Render fig4, figS5, qpt_ptm or qpt_budget from the tomography tables, with the plotted data as CSV."""
+
+from pathlib import Path
 
 import pandas as pd
 
@@ -9,14 +11,16 @@ from wahwah.io import write_table
 
 log = logger(snakemake)
 i, o = snakemake.input, snakemake.output
-name = snakemake.wildcards.fig
-table = pd.read_csv(i.table)
-if name == "qpt_ptm":
+name = Path(o.png).stem
+if name == "qpt_budget":
+    data = pd.read_csv(i.budget)
+    fig = qpt.plot_budget(data)
+elif name == "qpt_ptm":
     data = qpt.ptm_frame(pd.read_csv(i.ptm), 1e3 * snakemake.params.heatmap_t_idle_us)
     fig = qpt.plot_ptm(data)
 else:
-    data = table
-    fig = qpt.plot_fidelities(table, ["F_gate"] if name == "fig4" else ["F1", "F2"])
+    data = pd.read_csv(i.table)
+    fig = qpt.plot_fidelities(data, ["F_gate"] if name == "fig4" else ["F1", "F2"])
 save(fig, o.pdf, o.png)
 write_table(o.csv, data)
 log.info("%s: %d rows", name, len(data))

@@ -7,9 +7,8 @@ import numpy as np
 import pandas as pd
 
 from common import logger, open_system_of
-from wahwah.experiments.qpt import qa_train, simulate_qpt
+from wahwah.experiments.qpt import qa_sequences, qa_train, scenarios, simulate_qpt
 from wahwah.experiments.readout import pulse_specs, superops_of
-from wahwah.experiments.rb_sequences import draw_sequences, n_max_for, seed_for
 from wahwah.experiments.virtualz import with_coupling
 from wahwah.io import write_arrays
 
@@ -24,18 +23,11 @@ specs = pulse_specs(gates, pd.read_csv(snakemake.input.pulses12), "qb", tg, rb["
 pulses = superops_of(system, "qb", specs, s["cache_dir"])
 rb_gates = pd.read_csv(snakemake.input.rb_gates)
 t_idle = 1e3 * np.asarray(qpt["t_idle_us"])
-n_max = n_max_for(t_idle.max() + tg + qpt["tb_ns"], tg, qpt["tb_ns"]) + 1
-seqs = draw_sequences("qa", "experiment", n_max, qpt["trains"], qpt["randomisations"],
-                      seed_for(qpt["seed"], "qa", "experiment"))
-scenarios = [("true_idle", "none", None)] + [("drag_rb", rb["drag_parameters"], ("drag", rb["drag_parameters"]))] + [
-    ("wahwah_rb", w, ("wahwah", w)) for w in qpt["wahwah_parameters"]]
+seqs = qa_sequences(qpt, tg, t_idle.max())
 arrays = {}
-for name, params, kind in scenarios:
+for (name, params), rows in scenarios(rb_gates, rb["drag_parameters"], qpt["wahwah_parameters"]).items():
     start = time.perf_counter()
-    train = None
-    if kind is not None:
-        rows = rb_gates[(rb_gates.carrier == "qa") & (rb_gates.envelope == kind[0]) & (rb_gates.parameters == kind[1])]
-        train = qa_train(system, rows, seqs, qpt["tb_ns"], cache_dir=s["cache_dir"])
+    train = None if rows is None else qa_train(system, rows, seqs, qpt["tb_ns"], cache_dir=s["cache_dir"])
     out = simulate_qpt(system, pulses, t_idle, train)
     arrays[f"{name}|{params}#populations"] = out["populations"]
     arrays[f"{name}|{params}#channel_out"] = out["channel_out"]

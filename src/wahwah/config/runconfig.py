@@ -125,3 +125,13 @@ def check_qpt(cfg: dict, fail) -> None:
                  f"<= {cfg['decoherence']['t_max_us'] - longest * 1e-3:.3f} us")
     if qpt["heatmap_t_idle_us"] not in qpt["t_idle_us"]:
         fail(["qpt", "heatmap_t_idle_us"], f"must be one of qpt.t_idle_us {qpt['t_idle_us']}")
+    budget = qpt["budget"]
+    for i, tg in enumerate(budget["gate_times_ns"]):
+        if float(tg) not in [float(t) for t in qpt["gate_times_ns"]]:
+            fail(["qpt", "budget", "gate_times_ns", i], f"{tg} is not one of qpt.gate_times_ns {qpt['gate_times_ns']}")
+    for i, t in enumerate(budget["t_idle_us"]):
+        if 1e3 * t + max(float(g) for g in budget["gate_times_ns"]) > 1e3 * cfg["decoherence"]["t_max_us"]:
+            fail(["qpt", "budget", "t_idle_us", i], f"{t} us outlasts decoherence.t_max_us = "
+                 f"{cfg['decoherence']['t_max_us']} us with the preparation slot")
+    if "full" not in budget["variants"]:
+        fail(["qpt", "budget", "variants"], "must contain full (the model every other variant is compared with)")

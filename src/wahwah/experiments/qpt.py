@@ -23,7 +23,8 @@ import pandas as pd
 
 from wahwah.control.gateset import gate_from_row
 from wahwah.experiments.readout import TransmonPulses
-from wahwah.experiments.rb_sequences import PULSE, VIRTUAL_Z, Sequences, ideal_gate
+from wahwah.experiments.rb_sequences import (PULSE, VIRTUAL_Z, Sequences, draw_sequences, ideal_gate, n_max_for,
+                                             seed_for)
 from wahwah.physics.engine import Batch, GateSuperops, OpenSystem, gate_superops
 from wahwah.physics.superop import vec
 
@@ -233,3 +234,20 @@ def qa_train(system: OpenSystem, rows: pd.DataFrame, sequences: Sequences, tb_ns
     sops = {th: gate_superops(system, *gate_from_row(r), "qa", cache_dir) for th, r in by.items()}
     return QaTrain(sequences, sops["pi"], sops["pi/2"], {th: float(r.own_phase_rad) for th, r in by.items()},
                    {th: float(r.spectator_phase_rad) if compensate else 0.0 for th, r in by.items()}, tb_ns)
+
+
+def qa_sequences(qpt: dict, tg_ns: float, t_idle_max_ns: float) -> Sequences:
+    """Q_a's RB sequences during the idle (config ``qpt``: trains x randomisations, seed), long enough for t_i."""
+    n_max = n_max_for(t_idle_max_ns + tg_ns + qpt["tb_ns"], tg_ns, qpt["tb_ns"]) + 1
+    return draw_sequences("qa", "experiment", n_max, qpt["trains"], qpt["randomisations"],
+                          seed_for(qpt["seed"], "qa", "experiment"))
+
+
+def scenarios(rb_gates: pd.DataFrame, drag_parameters: str, wahwah_parameters: list[str]) -> dict:
+    """(scenario, parameters) -> Q_a rows (pi, pi/2) of the RB gate set, None for true idling."""
+    def rows(envelope, params):
+        return rb_gates[(rb_gates.carrier == "qa") & (rb_gates.envelope == envelope) & (rb_gates.parameters == params)]
+
+    out = {("true_idle", "none"): None, ("drag_rb", drag_parameters): rows("drag", drag_parameters)}
+    out.update({("wahwah_rb", w): rows("wahwah", w) for w in wahwah_parameters})
+    return out

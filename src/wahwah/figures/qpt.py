@@ -77,3 +77,34 @@ def plot_ptm(sel: pd.DataFrame):
     fig.colorbar(im, ax=axes, shrink=0.6, label=r"$R_{pq}$")
     fig.suptitle(f"$t_g$ = {sel.tg_ns.iloc[0]:g} ns, $t_i$ = {sel.t_idle_ns.iloc[0] / 1e3:g} $\\mu$s", fontsize=8)
     return fig
+
+
+def plot_budget(budget: pd.DataFrame):
+    """QPT budget at the shortest t_g: per Q_a scenario (columns) the F_gate shortfall to true idling under each
+    variant (top, bars per t_i) and the Q_b leakage per Q_a pulse (bottom, log scale)."""
+    tg = budget.tg_ns.min()
+    at = budget[np.isclose(budget.tg_ns, tg) & (budget.scenario != "true_idle")]
+    cases = at.drop_duplicates(["scenario", "parameters"])[["scenario", "parameters"]].values.tolist()
+    variants = list(dict.fromkeys(at.variant))
+    times = sorted(at.t_idle_us.unique())
+    fig, axes = plt.subplots(2, len(cases), figsize=(3.6 * len(cases), 5.6), squeeze=False, sharex=True)
+    x = np.arange(len(variants))
+    width = 0.8 / len(times)
+    shades = plt.cm.viridis(np.linspace(0.15, 0.85, len(times)))
+    for j, (scenario, params) in enumerate(cases):
+        grp = at[(at.scenario == scenario) & (at.parameters == params)]
+        for k, t in enumerate(times):
+            sel = grp[np.isclose(grp.t_idle_us, t)].set_index("variant").reindex(variants)
+            off = (k - (len(times) - 1) / 2) * width
+            axes[0, j].bar(x + off, sel.shortfall, width=width, color=shades[k], label=f"$t_i$ = {t:g} $\\mu$s")
+            axes[1, j].bar(x + off, sel.P_leak_per_qa_pulse.clip(lower=1e-12), width=width, color=shades[k])
+        axes[0, j].axhline(0, color="0.3", lw=0.6)
+        axes[0, j].set_title(_style(scenario, params)[0], fontsize=8, loc="left")
+        axes[1, j].set_yscale("log")
+        axes[1, j].set_xticks(x, [v.replace("_", " ") for v in variants], rotation=35, ha="right", fontsize=6)
+    axes[0, 0].set_ylabel(r"$F_\mathrm{gate}$ shortfall to true idling")
+    axes[1, 0].set_ylabel(r"$Q_b$ leakage $P_\mathrm{leak}$ per $Q_a$ pulse")
+    axes[0, 0].legend(frameon=False, fontsize=6)
+    fig.suptitle(f"$t_g$ = {tg:g} ns, exact process (no readout)", fontsize=8)
+    fig.tight_layout()
+    return fig

@@ -219,6 +219,30 @@ properties:
         items: {type: string, enum: [paper, optimised]}
         default: [paper, optimised]
       heatmap_t_idle_us: {type: number, minimum: 0, default: 1.0}
+      budget:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: error budget of the shortfall to true idling (exact process, variants)
+        properties:
+          gate_times_ns:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/positive"}
+            default: [16]
+          t_idle_us:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            default: [0.1, 0.25, 0.5, 1.0]
+          variants:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [full, no_noise, exact_virtual_z, no_qb_frequency_noise,
+                                         no_qb_white_dephasing, no_qb_relaxation]}
+            default: [full, no_noise, exact_virtual_z, no_qb_frequency_noise, no_qb_white_dephasing,
+                      no_qb_relaxation]
   landscape:
     type: object
     additionalProperties: false
