@@ -31,5 +31,6 @@ qpt:                            # reduced tomography: 4 sequences, 3 idle times
   bootstrap_resamples: 20
   wahwah_parameters: [optimised]
   heatmap_t_idle_us: 0.2
+  budget: {t_idle_us: [0.2, 0.4]}
 readout:                        # the readout stage is cheap (seconds); fewer shots exercise the key
   shots: 2000

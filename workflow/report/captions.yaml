@@ -204,6 +204,18 @@ figures:
       least-squares estimate (left) beside the engine's exact process (right), colour scale −1 to 1.
       Every t_i and t_g, and the CPTP fits, are in results/qpt/ptm.csv.
 
+  qpt_budget:
+    shows: QPT shortfall to true idling per variant
+    caption: >-
+      Error budget of idling Q_b under Q_a RB (t_g = {qpt_budget_tg} ns, {qpt_sequences} sequences, the exact
+      process, no readout): top, the F_gate shortfall to true idling under the same variant (full model; no
+      noise; exact instead of calibrated virtual Zs; Q_b frequency noise, white dephasing or relaxation off)
+      at each t_i; bottom, the Q_b leakage P_leak per Q_a pulse (log scale). Without noise the optimised
+      Wah-Wah leaks about 1e-8 per pulse, as the landscape promises; with noise about 2e-4 (decoherence
+      during the transient excursion into the second level), and Q_b frequency noise, which moves delta and so
+      the Stark phase, makes most of the Wah-Wah gap. Under DRAG the loss is leakage; exact virtual Zs change
+      it little (Fig. S5).
+
 tables:  # name -> what the table holds (a few words)
   scorecard: "every number the paper quotes beside the simulated one"
   gates: "calibrated A_θ, β, gate error and leakage of every gate"
@@ -217,4 +229,5 @@ tables:  # name -> what the table holds (a few words)
   rb_budget: "RB error budget (full / coherent / decoherence limit)"
   readout: "dispersive readout and β calibration"
   qpt: "tomography fidelities F_gate, F1, F2, P_leak"
+  qpt_budget: "QPT shortfall to true idling per variant (exact process)"
   speed_limit_map: "shortest t_g meeting the thresholds per δ, θ and envelope"

@@ -100,8 +100,28 @@ def budget_channels(system: OpenSystem, scenarios: dict, sequences, t_idle_ns: n
     return out
 
 
+def phase_sensitivity_ns(system: OpenSystem, row, cache_dir=None, step_MHz: float = 0.1) -> float:
+    """How much longer than t_g a Q_a pulse (gates-table row) dephases Q_b under a slow frequency shift (ns).
+
+    A Q_b detuning dw (every level l by l dw, so delta moves with it) changes the pulse's Q_b phase by
+    -(t_g + s) dw: t_g of free evolution and s from the induced (Stark) phase's dependence on delta. A
+    fixed virtual Z compensates the mean phase only; s is the extra phase noise per pulse.
+    """
+    clean = noiseless(system)
+    h = 2 * np.pi * step_MHz * 1e-3
+    shifted = replace(clean, detunings={**clean.detunings, "qb": np.array([-h, h])},
+                      weights={**clean.weights, "qb": np.array([0.5, 0.5])}, _idle_l0={})
+    shape, amplitude = gate_from_row(row)
+    sop = gate_superops(shifted, shape, amplitude, "qa", cache_dir).superops["qb"]
+    d = clean.levels
+    alpha = -np.angle(sop[:, d, d])
+    return float(-(alpha[1] - alpha[0]) / (2 * h) - shape.tg_ns)
+
+
 def spectator_phases(system: OpenSystem, rows: pd.DataFrame, cache_dir=None) -> pd.DataFrame:
-    """Calibrated (RB stage) and exact induced Q_b phases of Q_a gates-table rows (rad per pulse)."""
+    """Calibrated (RB stage) and exact induced Q_b phases of Q_a gates-table rows (rad per pulse), and the
+    extra dephasing time per pulse from the phase's frequency dependence (``phase_sensitivity_ns``)."""
     return pd.DataFrame([{"envelope": r.envelope, "parameters": r.parameters, "theta": r.theta,
                           "calibrated_rad": float(r.spectator_phase_rad),
-                          "exact_rad": exact_spectator_phase(system, r, cache_dir)} for _, r in rows.iterrows()])
+                          "exact_rad": exact_spectator_phase(system, r, cache_dir),
+                          "extra_dephasing_ns": phase_sensitivity_ns(system, r, cache_dir)} for _, r in rows.iterrows()])
