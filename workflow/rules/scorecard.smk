@@ -15,18 +15,25 @@ rule scorecard_foundation:
         "../scripts/scorecard_foundation.py"
 
 
+# the calibrated model's column: from the inference stage's predictions (default model, stage enabled)
+SCORECARD_PREDICTIONS = (["results/tables/predictions.csv"] if RUN["inference"]["enabled"] and RUN["model"] == "supplement"
+                         else [])
 SCORECARD_PARTS.insert(0, "results/tables/scorecard/foundation.csv")  # foundation rows first
 
 
 rule scorecard:
     input:
-        lambda wc: SCORECARD_PARTS,  # evaluated after every stage has added its part
+        parts=lambda wc: SCORECARD_PARTS,  # evaluated after every stage has added its part
+        predictions=SCORECARD_PREDICTIONS,
+        code=src("report/scorecard"),
     output:
         "results/tables/scorecard.csv",
+    params:
+        tg_ns=float(RUN["inference"]["predictive"]["tg_ns"]),
     log:
         "results/logs/scorecard/scorecard.log",
     script:
-        "../scripts/concat_tables.py"
+        "../scripts/scorecard.py"
 
 
 localrules:

@@ -1,1 +1,156 @@
-"""Figures of the inference stage."""
+"""Figures of the inference stage: priors and posteriors with the likelihood profile, predictions of both
+models against the paper, and the sensitivity (tornado) chart. Each ``*_frame`` is the figure's tidy data."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from wahwah.figures.style import plt
+
+MODEL_STYLE = {"supplement": {"marker": "o", "mfc": "white", "color": "#7f7f7f", "label": "supplement model"},
+               "calibrated": {"marker": "s", "color": "#d62728", "label": "calibrated model"}}
+ROLE_LABEL = {"train": "train (fitted)", "held_out": "held out (predicted)"}
+
+
+def _gauss(x: np.ndarray, mean: float, sd: float) -> np.ndarray:
+    return np.exp(-0.5 * ((x - mean) / sd) ** 2) / (sd * np.sqrt(2 * np.pi))
+
+
+def posterior_frame(table: pd.DataFrame, samples: pd.DataFrame, profile: pd.DataFrame) -> pd.DataFrame:
+    """Tidy curves: prior and Laplace posterior densities per parameter, the importance-weighted
+    posterior sample (its weight per draw), and the profile (delta cost, and the Laplace parabola)."""
+    rows = []
+    imp = samples[samples.stage == "importance"]
+    for r in table.itertuples():
+        lo = min(r.prior_centre - 3 * r.prior_width, r.posterior_mean - 4 * r.posterior_sd)
+        hi = max(r.prior_centre + 3 * r.prior_width, r.posterior_mean + 4 * r.posterior_sd)
+        x = np.linspace(lo, hi, 400)
+        for curve, y in (("prior", _gauss(x, r.prior_centre, r.prior_width)),
+                         ("posterior_laplace", _gauss(x, r.posterior_mean, r.posterior_sd))):
+            rows.append(pd.DataFrame({"panel": r.parameter, "curve": curve, "x": x, "y": y, "unit": r.unit}))
+        rows.append(pd.DataFrame({"panel": r.parameter, "curve": "importance_draw", "x": imp[r.parameter].to_numpy(),
+                                  "y": imp.weight.to_numpy(), "unit": r.unit}))
+    for curve, col in (("profile_delta_cost", "delta_cost"), ("laplace_delta_cost", "laplace_delta_cost")):
+        rows.append(pd.DataFrame({"panel": "profile_" + profile.parameter.iloc[0], "curve": curve,
+                                  "x": profile.value.to_numpy(), "y": profile[col].to_numpy(), "unit": ""}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def plot_posteriors(data: pd.DataFrame):
+    """One panel per parameter (prior, Laplace posterior, weighted draws) and the likelihood profile."""
+    panels = list(dict.fromkeys(data.panel))
+    ncol = 3
+    nrow = int(np.ceil(len(panels) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(9.0, 2.6 * nrow))
+    axes = np.atleast_1d(axes).ravel()
+    for ax, panel in zip(axes, panels):
+        d = data[data.panel == panel]
+        if panel.startswith("profile_"):
+            prof = d[d.curve == "profile_delta_cost"].sort_values("x")
+            lap = d[d.curve == "laplace_delta_cost"].sort_values("x")
+            ax.semilogy(prof.x, np.maximum(prof.y, 1e-3), "k.-", label="profile (others re-fitted)")
+            ax.semilogy(lap.x, np.maximum(lap.y, 1e-3), "r--", label="Laplace: (x - mean)^2 / 2 sd^2")
+            ax.set_xlabel(panel[len("profile_"):])
+            ax.set_ylabel("-log posterior - min")
+            ax.legend(loc="upper center", frameon=False)
+            continue
+        for curve, style in (("prior", {"color": "#7f7f7f", "ls": "--", "label": "prior"}),
+                             ("posterior_laplace", {"color": "#d62728", "label": "posterior (Laplace)"})):
+            c = d[d.curve == curve]
+            ax.plot(c.x, c.y / c.y.max(), **style)
+        draws = d[d.curve == "importance_draw"]
+        if len(draws):
+            ax.hist(draws.x, bins=15, weights=draws.y, density=False, color="#d62728", alpha=0.25,
+                    label="importance draws (weighted)")
+        ax.set_xlabel(f"{panel} ({d.unit.iloc[0]})" if d.unit.iloc[0] not in ("", "1") else panel)
+        ax.set_yticks([])
+    for ax in axes[len(panels):]:
+        ax.set_visible(False)
+    axes[0].legend(frameon=False, loc="upper left")
+    fig.tight_layout()
+    return fig
+
+
+def predictions_frame(predictions: pd.DataFrame) -> pd.DataFrame:
+    """Tidy: per quantity and model, the value, its interval, the paper's value and the pull (model - paper)/sd."""
+    rows = []
+    for r in predictions.itertuples():
+        for model in ("supplement", "calibrated"):
+            value = getattr(r, f"{model}_value")
+            lo = r.calibrated_ci68_low if model == "calibrated" else np.nan
+            hi = r.calibrated_ci68_high if model == "calibrated" else np.nan
+            sd = r.paper_uncertainty
+            rows.append({"quantity": r.quantity, "role": r.role, "model": model, "value": value, "ci68_low": lo,
+                         "ci68_high": hi, "paper_value": r.paper_value, "paper_uncertainty": sd,
+                         "pull": (value - r.paper_value) / sd if np.isfinite(sd) and sd > 0 else np.nan,
+                         "pull_low": (lo - r.paper_value) / sd if np.isfinite(sd) and sd > 0 else np.nan,
+                         "pull_high": (hi - r.paper_value) / sd if np.isfinite(sd) and sd > 0 else np.nan,
+                         "unit": r.unit})
+    return pd.DataFrame(rows)
+
+
+def plot_predictions(data: pd.DataFrame):
+    """(a) Pull of every quantity with a paper value, both models, train and held out apart; (b) parity of the
+    held-out RB error rates (log axes, paper error bars and the calibrated model's 68 % interval)."""
+    quoted = data[np.isfinite(data.pull)]
+    names = list(dict.fromkeys(quoted.sort_values("role", kind="stable", key=lambda s: s != "train").quantity))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.0, 0.22 * len(names) + 1.6), gridspec_kw={"width_ratios": [1.4, 1]})
+    y = {n: i for i, n in enumerate(names)}
+    for model, style in MODEL_STYLE.items():
+        d = quoted[quoted.model == model]
+        yy = np.array([y[n] for n in d.quantity]) + (0.15 if model == "calibrated" else -0.15)
+        ax.plot(np.clip(d.pull, -12, 12), yy, ls="none", ms=4, **style)
+        if model == "calibrated":  # the 68 % interval (it need not straddle the point: see config/README.md)
+            ax.hlines(yy, np.clip(d.pull_low, -12, 12), np.clip(d.pull_high, -12, 12), color=style["color"], lw=1)
+    ax.axvspan(-1, 1, color="#2ca02c", alpha=0.12, label="within the paper's 1 sd")
+    train_end = sum(quoted[quoted.model == "calibrated"].role == "train") - 0.5
+    ax.axhline(train_end, color="k", lw=0.6)
+    ax.text(11.5, train_end - 0.3, ROLE_LABEL["train"], ha="right", va="top", fontsize=7)
+    ax.text(11.5, train_end + 0.3, ROLE_LABEL["held_out"], ha="right", va="bottom", fontsize=7)
+    ax.set_yticks(range(len(names)), names, fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlim(-12.5, 12.5)
+    ax.set_xlabel("(model - paper) / paper's uncertainty (clipped at +-12)")
+    ax.legend(frameon=False, fontsize=7, loc="lower left")
+    eps = data[(data.role == "held_out") & data.quantity.str.contains("eps") & (data.paper_value > 0)]
+    for model, style in MODEL_STYLE.items():
+        d = eps[eps.model == model]
+        bx.errorbar(d.paper_value, d.value, xerr=d.paper_uncertainty, ls="none", ms=4, capsize=2, **style)
+        if model == "calibrated":
+            bx.vlines(d.paper_value, d.ci68_low, d.ci68_high, color=style["color"], lw=1)
+    lim = [2e-3, 0.3]
+    bx.plot(lim, lim, "k:", lw=0.8)
+    bx.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper EPS", ylabel="model EPS",
+           title="held-out RB error per step")
+    for r in eps[eps.model == "calibrated"].itertuples():
+        bx.annotate(r.quantity.replace("rb_", ""), (r.paper_value, r.value), fontsize=6, xytext=(3, 3),
+                    textcoords="offset points")
+    fig.tight_layout()
+    return fig
+
+
+def plot_sensitivity(data: pd.DataFrame):
+    """Tornado chart: per headline number, its change at prior centre -1 / +1 prior width of each parameter."""
+    quantities = list(dict.fromkeys(data.quantity))
+    ncol = 2
+    nrow = int(np.ceil(len(quantities) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(9.0, 1.5 * nrow + 0.5))
+    axes = np.atleast_1d(axes).ravel()
+    for ax, q in zip(axes, quantities):
+        d = data[data.quantity == q].copy()
+        d["range"] = (d.delta_plus - d.delta_minus).abs()
+        d = d.sort_values("range")
+        yy = np.arange(len(d))
+        ax.barh(yy, d.delta_minus, color="#1f77b4", label="-1 prior width")
+        ax.barh(yy, d.delta_plus, color="#d62728", alpha=0.8, label="+1 prior width")
+        ax.axvline(0, color="k", lw=0.6)
+        ax.set_yticks(yy, d.parameter, fontsize=6)
+        ax.xaxis.set_major_locator(plt.MaxNLocator(4))
+        unit = d.unit.iloc[0]
+        ax.set_title(f"{q} (centre {d.value_centre.iloc[0]:.3g}{'' if unit in ('1', '') else ' ' + unit})", fontsize=7)
+    for ax in axes[len(quantities):]:
+        ax.set_visible(False)
+    axes[0].legend(frameon=False, fontsize=6)
+    fig.tight_layout()
+    return fig

@@ -230,6 +230,17 @@ _PILL = {AGREES: ("#def7ec", "#046c4e"), DISAGREES: ("#fbd5d5", "#9b1c1c"), CONS
          SIMULATED_ONLY: ("#f0f4f8", "#52606d"), NOT_JUDGED: ("#f0f4f8", "#52606d"), MISSING: ("#fff3cd", "#8d6708")}
 
 
+def calibrated_judgement(frame: pd.DataFrame, ratio_tolerance: float = RATIO_TOLERANCE,
+                         zero_tolerance: dict | None = None) -> pd.DataFrame | None:
+    """The rows with a ``calibrated_value``, judged with it (index kept); None when the column is absent or empty."""
+    if "calibrated_value" not in frame or not frame.calibrated_value.notna().any():
+        return None
+    sub = frame[frame.calibrated_value.notna()].copy()
+    sub["simulated_value"] = sub["calibrated_value"]
+    sub["consumed_by_fit"] = sub.get("calibrated_consumed_by_fit", "").fillna("")
+    return judge(sub.reset_index(drop=True), ratio_tolerance, zero_tolerance).set_index(sub.index)
+
+
 def summary_html(judged: pd.DataFrame) -> str:
     """One line of counts per status (inline styles, so it can be placed in another page too)."""
     counts = judged.status.value_counts()
@@ -249,7 +260,17 @@ def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
     """
     judged = judge(frame, ratio_tolerance, zero_tolerance)
     summary = summary_html(judged)
+    calibrated = calibrated_judgement(frame, ratio_tolerance, zero_tolerance)
+    if calibrated is not None:
+        rows = calibrated.index
+        summary = ("<p><b>Supplement model</b> (every row):</p>" + summary
+                   + f"<p><b>Both models on the {len(rows)} rows the calibrated model was evaluated on</b> "
+                   "(results/tables/predictions.csv; its train rows are consumed by the inference fit):</p>"
+                   + "<p>supplement:</p>" + summary_html(judged.loc[rows]) + "<p>calibrated:</p>"
+                   + summary_html(calibrated))
     head = ["#", "quantity", "paper", "simulated", "simulated vs paper", "tolerance", "unit", "source", "verdict"]
+    if calibrated is not None:
+        head.append("calibrated model")
     body = []
     for i, r in judged.iterrows():
         verdict = STATUS_TEXT[r.status] if r.status != CONSUMED else "consumed by fit (not a prediction)"
@@ -263,6 +284,10 @@ def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
                  f"<td class='num'>{html.escape(r.comparison)}</td>", f"<td>{html.escape(r.tolerance)}</td>",
                  f"<td>{html.escape(_text(r.unit))}</td>", f"<td>{html.escape(_text(r.source))}</td>",
                  f"<td class='verdict'>{mark}{html.escape(verdict)}</td>"]
+        if calibrated is not None:
+            c = calibrated.loc[i] if i in calibrated.index else None
+            cells.append("<td class='num'>–</td>" if c is None else
+                         f"<td class='num'>{fmt(c.simulated_value)} ({html.escape(STATUS_TEXT[c.status])})</td>")
         body.append(f"<tr class='{_css_class(r.status)}' id='row-{i + 1}'>{''.join(cells)}</tr>")
     return (
         "<!doctype html>\n<html lang='en'><head><meta charset='utf-8'>"

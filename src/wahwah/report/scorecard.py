@@ -239,3 +239,53 @@ def qpt_scorecard(table: pd.DataFrame) -> pd.DataFrame:
             rows.append(row(f"... leaked population P_leak there, tg = {tg:g} ns", np.nan, float(g.loc[worst, "P_leak"]),
                             "1", "Fig. S5"))
     return scorecard_rows(rows)
+
+
+# The inference stage's predictions (results/tables/predictions.csv) beside the scorecard rows they
+# correspond to: prediction name -> the start of the scorecard quantity at the predictive t_g.
+def calibrated_quantities(tg_ns: float) -> dict[str, str]:
+    tag = f"tg = {tg_ns:g} ns"
+    return {
+        "fig2_drag_pi_leaked_fraction": "fraction of initial P1b leaked to |2b> by 4 Q_a DRAG pi pulses",
+        "fig2_wahwah_pi_P2b": "final P2b after 4 Q_a Wah-Wah pi pulses",
+        "fig2_drag_pi_P2a": "final P2a (internal leakage) after 4 Q_a drag pi pulses",
+        "fig2_wahwah_pi_P2a": "final P2a (internal leakage) after 4 Q_a wahwah pi pulses",
+        "figS2_wahwah_pi2_P2b": "final P2b after 4 Q_a Wah-Wah pi/2 pulses",
+        "phase_qb_wahwah_pi_deg": "Qb phase per Qa Wah-Wah pi pulse",
+        "phase_qb_wahwah_pi2_deg": "Qb phase per Qa Wah-Wah pi/2 pulse",
+        "phase_qa_drag_pi_deg": "Qa phase per Qb DRAG pi pulse",
+        "phase_qa_drag_pi2_deg": "Qa phase per Qb DRAG pi/2 pulse",
+        "beta_qa_drag_tg16_ns": "beta of qa drag pi, tg = 16 ns, bias point 1",
+        "beta_qb_drag_tg16_ns": "beta of qb drag pi, tg = 16 ns, bias point 1",
+        "rb_qb_baseline_eps": f"minimal standard-RB EPS, Qb DRAG, {tag}",
+        "rb_qa_baseline_eps": f"minimal standard-RB EPS, Qa DRAG, {tag}",
+        "rb_qb_intercept": f"standard-RB EPS(t_s) intercept at t_s = 0, Qb DRAG, {tag}",
+        "rb_qa_intercept": f"standard-RB EPS(t_s) intercept at t_s = 0, Qa DRAG, {tag}",
+        "rb_qb_alt_drag_eps": f"alternating-RB EPS of Qb with Qa DRAG, {tag}",
+        "rb_qb_alt_drag_eps_leakage": f"... leakage-model EPS (paper's estimator), {tag}",
+        "rb_qb_alt_drag_A": f"... leakage-model asymptote A, {tag}",
+        "rb_qb_alt_wahwah_eps": f"alternating-RB EPS of Qb with Qa Wah-Wah (Table S3), {tag}",
+        "rb_qa_alt_wahwah_eps": f"alternating-RB EPS of Qa Wah-Wah with Qb DRAG (Table S3), {tag}",
+        "rb_qb_alt_wahwah_A": f"standard-model asymptote A, Qb alternating with Qa Wah-Wah (Table S3), {tag}",
+        "rb_qb_standard_A": f"standard-model asymptote A, Qb standard RB, {tag}",
+        "qpt_wahwah_max_diff": f"max |F_gate(Qa Wah-Wah RB, paper) - F_gate(true idle)|, {tag}",
+        "qpt_drag_shortfall": f"largest F_gate shortfall under Qa DRAG RB, {tag}",
+    }
+
+
+def with_calibrated(scorecard: pd.DataFrame, predictions: pd.DataFrame, tg_ns: float) -> pd.DataFrame:
+    """The scorecard with ``calibrated_value`` (the calibrated model, where the inference stage evaluated it)
+    and ``calibrated_consumed_by_fit`` (what the calibrated model consumed: the train rows, and the
+    rows consumed for both models)."""
+    out = scorecard.copy()
+    out["calibrated_value"] = np.nan
+    out["calibrated_consumed_by_fit"] = ""
+    pred = predictions.set_index("quantity")
+    for name, start in calibrated_quantities(tg_ns).items():
+        if name not in pred.index:
+            continue
+        hit = out.quantity.astype(str).str.startswith(start)
+        out.loc[hit, "calibrated_value"] = float(pred.loc[name, "calibrated_value"])
+        consumed = "inference (train)" if pred.loc[name, "role"] == "train" else str(pred.loc[name, "consumed_by_fit"])
+        out.loc[hit, "calibrated_consumed_by_fit"] = "" if consumed == "nan" else consumed
+    return out
