@@ -44,3 +44,6 @@ rb:
 qpt:
   gate_times_ns: [16, 24]     # must be among rb.gate_times_ns
   wahwah_parameters: [optimised]
+
+inference:
+  enabled: false              # no measurements of this chip to calibrate the couplings on (config/README.md, "Inference")

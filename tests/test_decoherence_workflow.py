@@ -50,7 +50,7 @@ def test_scorecard_rows():
                         "phase_deg_per_pulse": -40.0, "paper_deg_per_pulse": 38.0},
                        {"spectator": "qb", "driven": "qa", "envelope": "drag", "theta": "pi", "parameters": "paper",
                         "phase_deg_per_pulse": 54.0, "paper_deg_per_pulse": float("nan")}])
-    rows = decoherence_scorecard(t2, vz, {"fitted": 1.36}).set_index("quantity")
+    rows = decoherence_scorecard(t2, vz, {"used": 1.36, "choice": "fitted"}).set_index("quantity")
     assert rows.loc["T2 Ramsey Qb", "simulated_value"] == 0.63
     assert rows.loc["Qb phase per Qa Wah-Wah pi pulse", "simulated_value"] == 40.0
     assert len(rows) == 4

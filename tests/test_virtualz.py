@@ -10,7 +10,7 @@ from wahwah.physics.engine import GateSuperops, gate_superops
 from wahwah.physics.pulses import MHZ_PER_RAD_NS
 from wahwah.physics.superop import frame_phases
 from wahwah.control.gateset import optimised_gates
-from wahwah.experiments.virtualz import (AXES, VirtualZRun, echo_phases, fit_coupling, phase_per_pulse,
+from wahwah.experiments.virtualz import (AXES, VirtualZRun, echo_phases, phase_per_pulse,
                              with_coupling)
 
 N_MAX = 4
@@ -57,8 +57,6 @@ def test_qa_phase_scales_with_the_coupling_squared(system, pulses, sops):
     assert phase(2.0) / phase(1.0) == pytest.approx(4.0, rel=0.02)
 
 
-def test_fit_coupling_root_finds():
-    assert fit_coupling(lambda lam: -5.0 * lam**2, 9.3, (0.1, 3.0)) == pytest.approx(np.sqrt(9.3 / 5), rel=1e-6)
 
 
 def gates_table(pulses):
@@ -83,14 +81,14 @@ def test_run_with_a_synthetic_optima_table(system, pulses):
     settings = {"n_max": 2, "buffer_ns": 2.0, "axes": ["x", "y"], "qb_drive_coupling_to_qa": "fitted",
                 "coupling_scan": {"min": 0.5, "max": 2.5, "points": 2}, "pulse_parameters": "paper"}
     table, traces, scan, coupling = VirtualZRun(system, gates_table(pulses), {"tg_ns": 16.0, "parameters": "paper"},
-                                                settings).run(opt)
+                                                settings).run(opt, fitted=1.366)
     same = table.set_index(["spectator", "envelope", "theta", "parameters"])
     # identical pulse under both labels: identical phase
     assert same.loc[("qb", "wahwah", "pi", "optimised"), "phase_deg_per_pulse"] == pytest.approx(
         same.loc[("qb", "wahwah", "pi", "paper"), "phase_deg_per_pulse"], abs=1e-9)
-    # fitted coupling used for the Q_a rows: 9.3 deg per Q_b DRAG pi
-    assert abs(same.loc[("qa", "drag", "pi", "paper"), "phase_deg_per_pulse"]) == pytest.approx(9.3, rel=2e-3)
-    assert coupling["used"] == coupling["fitted"] and coupling["derived"] == 1.0
+    # the fitted coupling (the inference's value, passed in) is used for the Q_a rows: about 9.3 deg per Q_b DRAG pi
+    assert abs(same.loc[("qa", "drag", "pi", "paper"), "phase_deg_per_pulse"]) == pytest.approx(9.3, rel=1e-2)
+    assert coupling["used"] == coupling["fitted"] == 1.366 and coupling["derived"] == 1.0
     assert set(table.columns) >= {"spectator", "driven", "envelope", "theta", "parameters", "phase_deg_per_pulse",
                                   "paper_deg_per_pulse"}
     assert len(scan) == 2 and set(traces.axis) == {"x", "y"}

@@ -34,3 +34,7 @@ qpt:                            # reduced tomography: 4 sequences, 3 idle times
   budget: {t_idle_us: [0.2, 0.4]}
 readout:                        # the readout stage is cheap (seconds); fewer shots exercise the key
   shots: 2000
+inference:                      # reduced fit, profile and predictive ensemble
+  fit: {sobol_points: 4, starts: 1, max_nfev: 4, importance_draws: 8}
+  profile: {points: 3, max_nfev: 2}
+  predictive: {draws: 2, rb_sequences: 4, standard_tb_points: 2, qpt_sequences: 2, qpt_t_idle_us: [0.2, 0.4]}

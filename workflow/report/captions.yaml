@@ -216,6 +216,33 @@ figures:
       the Stark phase, makes most of the Wah-Wah gap. Under DRAG the loss is leakage; exact virtual Zs change
       it little (Fig. S5).
 
+  inference:
+    shows: priors, posteriors and the likelihood profile of the fitted couplings
+    caption: >-
+      The inference stage: per fitted parameter its prior (grey, centre = the supplement's value), the
+      Laplace posterior (red) and the importance-weighted posterior draws (bars); last panel, the profile
+      of the negative log posterior along {inf_profile} (the other parameters re-fitted at each value) beside
+      the Laplace parabola. Training data: Figs. 2 and S2 final populations through the readout chain, Fig.
+      S3 at Table S3's points by the measured procedure, Table S3 at bias points 2 and 3, the four
+      virtual-Z phases and Table S3's DRAG β ({inf_observations} observations).
+
+  predictions:
+    shows: both models against the paper, train and held out apart
+    caption: >-
+      Left: every quantity with a paper value as (model − paper) / the paper's uncertainty, for the
+      supplement's model (open circles) and the calibrated model (squares, with the 68 % interval from
+      {inf_draws} posterior draws); above the line the training data (fitted), below the held-out RB and
+      QPT numbers (predicted, never fitted). Right: held-out RB error per step, model against paper (log
+      axes). The calibrated values are the posterior mean with the stages' full counts (t_g = {inf_tg} ns).
+
+  sensitivity:
+    shows: headline numbers against ±1 prior width of each parameter
+    caption: >-
+      Tornado chart: change of each headline number (Fig. 2 leakage, RB baselines, alternating EPS, the
+      leakage asymptote A, the QPT DRAG shortfall, the phases) when one parameter moves by −1 (blue) or +1
+      (red) prior width from the supplement's value; RB and QPT numbers at reduced counts
+      ({inf_rb_sequences} RB sequences, common to every member).
+
 tables:  # name -> what the table holds (a few words)
   scorecard: "every number the paper quotes beside the simulated one"
   gates: "calibrated A_θ, β, gate error and leakage of every gate"
@@ -230,4 +257,6 @@ tables:  # name -> what the table holds (a few words)
   readout: "dispersive readout and β calibration"
   qpt: "tomography fidelities F_gate, F1, F2, P_leak"
   qpt_budget: "QPT shortfall to true idling per variant (exact process)"
+  inference: "fitted couplings: prior and posterior"
+  predictions: "train and held-out numbers, both models beside the paper"
   speed_limit_map: "shortest t_g meeting the thresholds per δ, θ and envelope"

@@ -58,6 +58,7 @@ rule virtual_z:
         gates=DEC_GATES,
         superops=DEC_SUPEROPS,
         optima=[DEC_OPTIMA] if DEC_OPTIMA else [],
+        posterior=["results/inference/posterior.json"] if DEC["virtual_z"]["qb_drive_coupling_to_qa"] == "fitted" else [],
         code=src(*ENGINE, "experiments/virtualz"),
     output:
         table="results/tables/virtual_z.csv",

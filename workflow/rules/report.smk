@@ -18,7 +18,8 @@ REPORT_CATEGORIES = {"scorecard": "1. Scorecard", "main": "2. Main-text figures"
                      "tables": "5. Tables"}
 # Figures beyond the paper, in the order of the stages that make them; others follow by name.
 REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "rb_decays",
-                       "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget"]
+                       "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget", "inference", "predictions",
+                       "sensitivity"]
 REPORT_CAPTIONS = yaml.safe_load((REPORT_DIR / "captions.yaml").read_text())
 
 
@@ -125,6 +126,10 @@ CAPTION_VALUES = {
     "qpt_sequences": _num(_times("qpt", "trains") * _times("qpt", "randomisations")),
     "qpt_heatmap": _num(_cfg("qpt", "heatmap_t_idle_us")),
     "qpt_budget_tg": _nums(_cfg("qpt", "budget", "gate_times_ns")),
+    "inf_profile": str(_cfg("inference", "profile", "parameter")),
+    "inf_observations": _num(len(_cfg("inference", "observations", default=[]))),
+    "inf_draws": _num(_cfg("inference", "predictive", "draws")), "inf_tg": _num(_cfg("inference", "predictive", "tg_ns")),
+    "inf_rb_sequences": _num(_cfg("inference", "predictive", "rb_sequences")),
     "sm_max_p2b": _num(_cfg("speed_map", "max_P2b")), "sm_max_err": _num(_cfg("speed_map", "max_gate_error")),
     "sm_delta_min": _num(_cfg("speed_map", "delta_MHz", "min")), "sm_delta_max": _num(_cfg("speed_map", "delta_MHz", "max")),
     "sm_tg_min": _num(_cfg("speed_map", "tg_ns", "min")), "sm_tg_max": _num(_cfg("speed_map", "tg_ns", "max")),

@@ -1,4 +1,6 @@
-"""Virtual-Z calibration: induced phases per pulse, the coupling scan and the fitted coupling."""
+"""Virtual-Z calibration: induced phases per pulse, the coupling scan, and the coupling used (derived or the inference's)."""
+
+import json
 
 import pandas as pd
 
@@ -19,7 +21,11 @@ if s["virtual_z"]["optima_table"]:
     optimised = optimised_gates(pd.read_csv(snakemake.input.optima[0]), s["bias_point"], s["tg_ns"],
                                 p.pulses["sigma_over_tg"], p.pulses["edge_offset"])
     log.info("optimised Wah-Wah pulses: %s", sorted(optimised))
-table, traces, scan, coupling = VirtualZRun(system, gates, keys, vz, s["cache_dir"]).run(optimised)
+fitted = None
+if snakemake.input.posterior:
+    post = json.loads(open(snakemake.input.posterior[0]).read())
+    fitted = post["posterior_mean"][post["parameters"].index("lambda1_qb_drive_on_qa")]
+table, traces, scan, coupling = VirtualZRun(system, gates, keys, vz, s["cache_dir"]).run(optimised, fitted)
 log.info("\n%s\ncoupling %s", table.to_string(), coupling)
 meta = {"settings": s}
 write_table(snakemake.output.table, table, meta)

@@ -297,9 +297,9 @@ def check_config(cfg: dict, configfiles: list[str]) -> None:
     if tg != float(cfg["readout"]["tg_ns"]):
         fail(["inference", "predictive", "tg_ns"], f"must equal readout.tg_ns = {cfg['readout']['tg_ns']} "
              "(tomography's 1-2 pre-rotations come from the readout stage)")
-    if "paper" not in rb["wahwah_parameters"] or "paper" not in qpt["wahwah_parameters"]:
-        fail(["inference", "enabled"], "the held-out numbers use Table S3's Wah-Wah pulses: rb.wahwah_parameters and "
-             "qpt.wahwah_parameters must contain 'paper' (or set inference.enabled: false)")
+    if "paper" not in rb["wahwah_parameters"]:
+        fail(["inference", "enabled"], "the held-out numbers use Table S3's Wah-Wah pulses: rb.wahwah_parameters "
+             "must contain 'paper' (or set inference.enabled: false)")
     limits = (("rb_sequences", rb["trains"] * rb["randomisations"], "rb.trains x rb.randomisations"),
               ("standard_tb_points", rb["standard"]["points"], "rb.standard.points"),
               ("qpt_sequences", qpt["trains"] * qpt["randomisations"], "qpt.trains x qpt.randomisations"))

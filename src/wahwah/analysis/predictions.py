@@ -124,8 +124,8 @@ def _intercept(sel: pd.DataFrame, points: int) -> float:
 def held_out_values(eps: pd.DataFrame, qpt: pd.DataFrame, intercept_points: int) -> dict[str, float]:
     """Every :data:`HELD_OUT` number from rb_eps-like rows (one t_g, one Pauli set) and qpt-like rows (one t_g).
 
-    ``qpt``: scenarios ``true_idle``, ``drag_rb``, ``wahwah_rb`` (Table S3 pulses); intercepts over the
-    first ``intercept_points`` step times.
+    ``qpt``: scenarios ``true_idle``, ``drag_rb``, ``wahwah_rb`` (Table S3 pulses; a missing scenario gives
+    nan); intercepts over the first ``intercept_points`` step times.
     """
     qb_std = _pick(eps, "qb", "standard", "drag", "none")
     qa_std = _pick(eps, "qa", "standard", "drag", "none")
@@ -144,8 +144,11 @@ def held_out_values(eps: pd.DataFrame, qpt: pd.DataFrame, intercept_points: int)
     true = qpt[qpt.scenario == "true_idle"].set_index("t_idle_ns").sort_index()
     ww = qpt[qpt.scenario == "wahwah_rb"].set_index("t_idle_ns").sort_index()
     drag = qpt[qpt.scenario == "drag_rb"].set_index("t_idle_ns").sort_index()
-    out["qpt_wahwah_max_diff"] = float((ww.F_gate - true.F_gate.reindex(ww.index)).abs().max())
+    out["qpt_wahwah_max_diff"] = float((ww.F_gate - true.F_gate.reindex(ww.index)).abs().max()) if len(ww) else NAN
     short = true.F_gate.reindex(drag.index) - drag.F_gate
+    if not len(short):
+        return {**out, **dict.fromkeys(("qpt_drag_shortfall", "qpt_drag_F1_shortfall", "qpt_drag_F2_shortfall",
+                                        "qpt_drag_P_leak"), NAN)}
     worst = short.idxmax()
     out.update({"qpt_drag_shortfall": float(short.max()),
                 "qpt_drag_F1_shortfall": float(true.F1[worst] - drag.F1[worst]),

@@ -16,7 +16,6 @@ from dataclasses import replace
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
 from wahwah.experiments.coherence import ground
 from wahwah.physics.engine import GateSuperops, OpenSystem, Register, gate_superops
@@ -60,16 +59,10 @@ def with_coupling(system: OpenSystem, drive: str, transmon: str, lambda1: float)
     return replace(system, device=replace(dev, couplings=couplings), _idle_l0={})
 
 
-def fit_coupling(phase_of, target_deg: float, bracket: tuple[float, float]) -> float:
-    """lambda_1 in ``bracket`` with |phase_of(lambda_1)| = target (deg per pulse), by root finding."""
-    return float(brentq(lambda lam: abs(phase_of(lam)) - target_deg, *bracket, xtol=1e-6))
-
-
 # (spectator, driven, envelope, theta) -> phase the paper measured (deg per pulse); None: not quoted
 PAPER_DEG = {("qb", "qa", "wahwah", "pi/2"): 8.2, ("qb", "qa", "wahwah", "pi"): 38.0,
              ("qa", "qb", "drag", "pi/2"): 2.5, ("qa", "qb", "drag", "pi"): 9.3,
              ("qb", "qa", "drag", "pi/2"): None, ("qb", "qa", "drag", "pi"): None}
-TARGET_PI_DEG = 9.3  # Q_a phase per Q_b DRAG pi pulse: the fitted coupling reproduces it
 
 
 class VirtualZRun:
@@ -96,18 +89,25 @@ class VirtualZRun:
         s = with_coupling(self.system, "qb", "qa", lambda1)
         return float(np.rad2deg(phase_per_pulse(self.phases(s, "qa", self._row(s, "qb", "drag", theta), axis))[0]))
 
-    def run(self, optimised: dict | None = None) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, dict]:
-        """(virtual_z table, phase-vs-n traces, Q_a phase vs coupling scan, coupling summary)."""
+    def run(self, optimised: dict | None = None, fitted: float | None = None
+            ) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, dict]:
+        """(virtual_z table, phase-vs-n traces, Q_a phase vs coupling scan, coupling summary).
+
+        ``fitted``: the inference stage's lambda_1 of the omega_01^b drive on Q_a (posterior mean; the
+        stage that owns every fitted coupling), required when ``qb_drive_coupling_to_qa`` is ``fitted``.
+        """
         cfg = self.settings
         derived = float(self.system.device.couplings["qb"]["qa"][0])
         scan_l = np.linspace(cfg["coupling_scan"]["min"], cfg["coupling_scan"]["max"], cfg["coupling_scan"]["points"])
         scan = pd.DataFrame({"lambda1_qb_drive_on_qa": scan_l, "theta": "pi",
                              "qa_phase_deg_per_pulse": [self.qa_phase_deg(l) for l in scan_l]})
-        fitted = fit_coupling(self.qa_phase_deg, TARGET_PI_DEG, (cfg["coupling_scan"]["min"], cfg["coupling_scan"]["max"]))
         choice = cfg["qb_drive_coupling_to_qa"]
+        if choice == "fitted" and fitted is None:
+            raise ValueError("qb_drive_coupling_to_qa: fitted needs the inference stage's value")
         used = {"derived": derived, "fitted": fitted}.get(choice, choice)
-        coupling = {"derived": derived, "fitted": fitted, "used": float(used), "choice": choice,
-                    "target_deg_per_pi": TARGET_PI_DEG, "lambda2_over_lambda1": float(
+        coupling = {"derived": derived, "fitted": np.nan if fitted is None else float(fitted), "used": float(used),
+                    "choice": choice, "fitted_by": "inference (results/inference/posterior.json)",
+                    "lambda2_over_lambda1": float(
                         self.system.device.couplings["qb"]["qa"][1] / derived)}
         with_used = with_coupling(self.system, "qb", "qa", float(used))
         cases = [(spec, drv, env, th, "paper" if cfg.get("pulse_parameters", "paper") == "paper" else "calibrated", None)

@@ -137,8 +137,9 @@ def decoherence_scorecard(t2: pd.DataFrame, vz: pd.DataFrame, coupling: dict) ->
         suffix = "" if r.parameters == "paper" else f" ({r.parameters} parameters)"
         rows.append(row(f"{name} {r.theta} pulse{suffix}", r.paper_deg_per_pulse, abs(r.phase_deg_per_pulse),
                         "deg", "main text, virtual z calibration"))
-    rows.append(row("omega01b-drive coupling lambda1 to Qa reproducing 9.3 deg per pi (fitted)", np.nan,
-                    coupling["fitted"], "1", "main text (fit); Table S-couplings gives no value"))
+    rows.append(row("omega01b-drive coupling lambda1 to Qa used by the virtual-Z, RB and QPT stages", np.nan,
+                    coupling["used"], "1", f"decoherence.virtual_z.qb_drive_coupling_to_qa: {coupling.get('choice', '')}"
+                    " (fitted: the inference stage's posterior mean)"))
     return scorecard_rows(rows)
 
 
