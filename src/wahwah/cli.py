@@ -21,6 +21,7 @@ import pandas as pd
 from wahwah.config.configtools import ConfigError, deep_merge, file_setting, load_yaml, validate
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import table_key, validate_run_config
+from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.control.landscape import grid_axes, landscape, make_panel
 from wahwah.control.optima import optimum_row
 from wahwah.io import write_table
@@ -51,6 +52,8 @@ def cmd_check(args) -> int:
     """Validate run config files (and their device) exactly as workflow/rules/common.smk does."""
     try:
         run, device = validate_run_config(_read_merged(args.configs), args.configs)
+        if run["inference"]["enabled"]:
+            check_inference_config(run, args.configs)
     except ConfigError as exc:
         print(f"invalid configuration: {exc}", file=sys.stderr)
         return 1

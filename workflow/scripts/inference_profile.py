@@ -23,11 +23,11 @@ problem = problem_from_config(cfg, raw, chain)
 post = json.loads(open(snakemake.input.posterior).read())
 best = min(post["fits"], key=lambda f: f["cost"])
 s = cfg["inference"]["profile"]
-start = time.perf_counter()
-points = profile(problem, np.array(best["z"]), s["parameter"], s["span"], s["points"], s["max_nfev"], log=log.info)
-log.info("profile done in %.1f s", time.perf_counter() - start)
 i = problem.names.index(s["parameter"])
 mean, sd = post["posterior_mean"][i], post["posterior_sd"][i]
+start = time.perf_counter()
+points = profile(problem, np.array(best["z"]), s["parameter"], s["span"], s["points"], s["max_nfev"], sd, log=log.info)
+log.info("profile done in %.1f s", time.perf_counter() - start)
 rows = [{"parameter": s["parameter"], "value": pt["value"], "cost": pt["cost"],
          "delta_cost": pt["cost"] - best["cost"], "laplace_delta_cost": 0.5 * ((pt["value"] - mean) / sd) ** 2,
          **{f"profiled_{n}": problem.centre[j] + problem.width[j] * pt["z"][j] for j, n in enumerate(problem.names)

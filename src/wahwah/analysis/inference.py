@@ -218,15 +218,18 @@ def fit(problem: Problem, settings: dict, costs=None, log=print) -> dict:
 
 
 def profile(problem: Problem, best_z: np.ndarray, name: str, span: float, points: int, max_nfev: int,
-            log=print) -> list[dict]:
+            sd: float | None = None, log=print) -> list[dict]:
     """The profile of the cost along parameter ``name``: the other parameters re-fitted at each value.
 
-    Values centre + z width for z on [-span, span] (and the best fit's value), walked outward from the
-    best fit, each local fit warm-started from its neighbour's.
+    Values centre + z width for z on [-span, span], the best fit's value and, with the posterior ``sd``
+    (parameter units), the best fit +-1, 2, 3 sd (where the Laplace approximation is tested); walked
+    outward from the best fit, each local fit warm-started from its neighbour's.
     """
     i = problem.names.index(name)
     low, _ = problem.bounds()
-    grid = np.unique(np.concatenate([np.linspace(max(-span, low[i]), span, points), [best_z[i]]]))
+    fine = [] if sd is None else [best_z[i] + k * sd / problem.width[i] for k in (-3, -2, -1, 1, 2, 3)]
+    grid = np.concatenate([np.linspace(max(-span, low[i]), span, points), [best_z[i]], fine])
+    grid = np.unique(grid[grid >= low[i]])
     out = {}
     for side in (grid[grid >= best_z[i]], grid[grid < best_z[i]][::-1]):
         z = np.array(best_z, float)
@@ -268,6 +271,9 @@ def check_config(cfg: dict, configfiles: list[str]) -> None:
                           f"'{key_path(parts)}': {message}")
 
     inf = cfg["inference"]
+    for key in ("parameters", "observations"):
+        if not inf[key]:
+            fail(["inference", key], "is empty; allowed: at least one entry (or inference.enabled: false)")
     seen = set()
     for i, p in enumerate(inf["parameters"]):
         if p["name"] not in PARAMETERS:

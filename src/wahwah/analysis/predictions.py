@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from wahwah.analysis.qpt import exact_transfer_matrix, f1_f2, f_gate, leaked
-from wahwah.analysis.rb import MODELS, SEM_FLOOR, fit_decay, select_model
+from wahwah.analysis.rb import MODELS, SEM_FLOOR, fit_decay, select_case, select_model
 from wahwah.experiments.observables import OBSERVABLES
 from wahwah.experiments.rb import KEY_COLUMNS
 
@@ -101,14 +101,9 @@ def qpt_rows(t_idle_ns: np.ndarray, channels: dict[str, np.ndarray]) -> pd.DataF
 
 def _pick(eps: pd.DataFrame, target: str, mode: str, target_env: str, other_env: str, model: str | None = None,
           target_params: str | None = None, other_params: str | None = None) -> pd.DataFrame:
-    sel = eps[(eps.target == target) & (eps["mode"] == mode) & (eps.target_envelope == target_env)
-              & (eps.other_envelope == other_env)]
-    if target_params:
-        sel = sel[sel.target_parameters == target_params]
-    if other_params:
-        sel = sel[sel.other_parameters == other_params]
-    sel = sel[sel.selected] if model is None else sel[sel.model == model]
-    return sel.sort_values("ts_ns")
+    """Rows of one case sorted by t_s, of the selected fit (``model`` None) or of ``model``."""
+    sel = select_case(eps, target, mode, target_env, other_env, target_params, other_params)
+    return sel[sel.selected] if model is None else sel[sel.model == model]
 
 
 def first(sel: pd.DataFrame, column: str = "eps") -> float:

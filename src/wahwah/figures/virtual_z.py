@@ -5,6 +5,8 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from wahwah.experiments.virtualz import PAPER_DEG
+
 LABELS = {("qb", "qa"): r"$Q_b$ under $Q_a$", ("qa", "qb"): r"$Q_a$ under $Q_b$"}
 MARKERS = {"x": "o", "y": "x"}
 
@@ -30,9 +32,11 @@ def plot(traces: pd.DataFrame, table: pd.DataFrame, scan: pd.DataFrame, coupling
         ax.legend(frameon=False, fontsize=6)
     ax = axes[2]
     ax.plot(scan.lambda1_qb_drive_on_qa, scan.qa_phase_deg_per_pulse, "o-", ms=3)
-    ax.axhline(coupling["target_deg_per_pi"], color="0.5", ls="--", lw=0.8, label="paper 9.3$^\\circ$")
+    paper = PAPER_DEG[("qa", "qb", "drag", "pi")]
+    ax.axhline(paper, color="0.5", ls="--", lw=0.8, label=f"paper {paper:g}$^\\circ$")
     ax.axvline(coupling["derived"], color="#2ca02c", lw=0.8, label=f"derived $\\lambda_1$ = {coupling['derived']:.2f}")
-    ax.axvline(coupling["fitted"], color="#d62728", lw=0.8, label=f"fitted $\\lambda_1$ = {coupling['fitted']:.3f}")
+    ax.axvline(coupling["used"], color="#d62728", lw=0.8, ls=":",
+               label=f"used ({coupling.get('choice', '')}) $\\lambda_1$ = {coupling['used']:.3f}")
     ax.set_xlabel(r"$\lambda_1$ of the $\omega_{01}^b$ drive on $Q_a$")
     ax.set_ylabel(r"$Q_a$ phase per $Q_b$ DRAG $\pi$ (deg)")
     ax.legend(frameon=False, fontsize=6)

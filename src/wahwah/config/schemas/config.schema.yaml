@@ -353,7 +353,6 @@ properties:
       enabled: {type: boolean, default: true}
       parameters:
         type: array
-        minItems: 1
         default: []
         items:
           type: object
@@ -364,7 +363,6 @@ properties:
             width: {$ref: "#/$defs/positive", description: 1-sd prior width in the parameter's unit}
       observations:
         type: array
-        minItems: 1
         default: []
         items:
           type: object
@@ -392,9 +390,9 @@ properties:
         default: {}
         properties:
           parameter: {type: string, default: lambda2_b}
-          points: {type: integer, minimum: 3, default: 9}
+          points: {type: integer, minimum: 3, default: 7}
           span: {$ref: "#/$defs/positive", default: 2.5, description: profile over centre +- span prior widths}
-          max_nfev: {type: integer, minimum: 1, default: 8}
+          max_nfev: {type: integer, minimum: 1, default: 6}
       predictive:
         type: object
         additionalProperties: false
