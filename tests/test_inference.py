@@ -217,3 +217,19 @@ def test_held_out_values_and_members():
     load = [sum(8 if m["full"] else 1 for m in c) for c in chunks]
     assert sorted(sum(chunks, []), key=lambda m: m["name"]) == sorted(ms, key=lambda m: m["name"])
     assert abs(load[0] - load[1]) <= 1
+
+
+def test_calibrated_model_without_the_inference_output_stops_naming_the_key(tmp_path):
+    """`model: calibrated` needs results/inference/calibrated_device.yaml: without it the run stops at parse time."""
+    import subprocess
+    import sys
+
+    from test_workflow import copy_workflow
+
+    fresh = copy_workflow(tmp_path)
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", "model=calibrated"],
+                         cwd=fresh, capture_output=True, text=True)
+    text = out.stdout + out.stderr
+    assert out.returncode != 0
+    assert "key 'model'" in text and "calibrated_device.yaml" in text
+    assert not (fresh / "results").exists()

@@ -222,12 +222,12 @@ def profile(problem: Problem, best_z: np.ndarray, name: str, span: float, points
     """The profile of the cost along parameter ``name``: the other parameters re-fitted at each value.
 
     Values centre + z width for z on [-span, span], the best fit's value and, with the posterior ``sd``
-    (parameter units), the best fit +-1, 2, 3 sd (where the Laplace approximation is tested); walked
+    (parameter units), the best fit +-1, 2 sd (where the Laplace approximation is tested); walked
     outward from the best fit, each local fit warm-started from its neighbour's.
     """
     i = problem.names.index(name)
     low, _ = problem.bounds()
-    fine = [] if sd is None else [best_z[i] + k * sd / problem.width[i] for k in (-3, -2, -1, 1, 2, 3)]
+    fine = [] if sd is None else [best_z[i] + k * sd / problem.width[i] for k in (-2, -1, 1, 2)]
     grid = np.concatenate([np.linspace(max(-span, low[i]), span, points), [best_z[i]], fine])
     grid = np.unique(grid[grid >= low[i]])
     out = {}

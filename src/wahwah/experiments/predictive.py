@@ -89,11 +89,13 @@ class Reduced:
 
 def reduced_settings(cfg: dict, sequences: dict, full: bool) -> Reduced:
     """The member's experiments from the run config (``inference``, ``rb``, ``qpt``): the stages' own counts
-    if ``full``, else ``inference.predictive``'s (the first buffers, an even spread of the sequences)."""
+    if ``full`` (standard RB over the buffers of the EPS(t_s) extrapolation), else ``inference.predictive``'s
+    (the first buffers, an even spread of the sequences)."""
     pred, rb, qpt = cfg["inference"]["predictive"], cfg["rb"], cfg["qpt"]
     tg = float(pred["tg_ns"])
     std = rb["standard"]
-    tbs = std["tb_min_ns"] + std["tb_step_ns"] * np.arange(std["points"] if full else pred["standard_tb_points"])
+    count = min(std["points"], rb["extrapolation_points"]) if full else pred["standard_tb_points"]  # the intercept's
+    tbs = std["tb_min_ns"] + std["tb_step_ns"] * np.arange(count)
     alt = rb["alternating"]["tb_min_ns"]
     t_idle = 1e3 * np.asarray(qpt["t_idle_us"] if full else pred["qpt_t_idle_us"], float)
     n_max = n_max_for(t_idle.max() + tg + qpt["tb_ns"], tg, qpt["tb_ns"]) + 1

@@ -378,21 +378,21 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          sobol_points: {type: integer, minimum: 1, default: 32}
+          sobol_points: {type: integer, minimum: 1, default: 24}
           box: {$ref: "#/$defs/positive", default: 2.5, description: global stage covers |z| <= box prior widths}
           starts: {type: integer, minimum: 1, default: 3}
           max_nfev: {type: integer, minimum: 1, default: 30}
           seed: {type: integer, default: 2013}
-          importance_draws: {type: integer, minimum: 2, default: 64}
+          importance_draws: {type: integer, minimum: 2, default: 48}
       profile:
         type: object
         additionalProperties: false
         default: {}
         properties:
           parameter: {type: string, default: lambda2_b}
-          points: {type: integer, minimum: 3, default: 7}
+          points: {type: integer, minimum: 3, default: 5}
           span: {$ref: "#/$defs/positive", default: 2.5, description: profile over centre +- span prior widths}
-          max_nfev: {type: integer, minimum: 1, default: 6}
+          max_nfev: {type: integer, minimum: 1, default: 5}
       predictive:
         type: object
         additionalProperties: false
