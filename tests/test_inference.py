@@ -233,3 +233,16 @@ def test_calibrated_model_without_the_inference_output_stops_naming_the_key(tmp_
     assert out.returncode != 0
     assert "key 'model'" in text and "calibrated_device.yaml" in text
     assert not (fresh / "results").exists()
+
+
+def test_the_fit_rules_read_no_rb_or_qpt_result():
+    """The held-out firewall in the workflow: the rules that fit (inference_fit, inference_profile) take
+    no RB or QPT artifact as input, so no held-out number can reach the likelihood."""
+    import re
+
+    text = (ROOT / "workflow" / "rules" / "inference.smk").read_text()
+    for rule in ("inference_fit", "inference_profile"):
+        block = re.search(rf"rule {rule}:\n(.*?)\n\n\n", text, re.S).group(1)
+        inputs = block.split("output:")[0]
+        assert not re.search(r"results/(rb|qpt|tables/rb|tables/qpt)", inputs), rule
+        assert "NOISE_FIT" not in inputs and "RB[" not in inputs and "QPT" not in inputs, rule

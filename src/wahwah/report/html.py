@@ -235,7 +235,12 @@ def calibrated_judgement(frame: pd.DataFrame, ratio_tolerance: float = RATIO_TOL
     """The rows with a ``calibrated_value``, judged with it (index kept); None when the column is absent or empty."""
     if "calibrated_value" not in frame or not frame.calibrated_value.notna().any():
         return None
-    sub = frame[frame.calibrated_value.notna()].copy()
+    keep = frame.calibrated_value.notna()
+    # an interval's "... its 95 % half-width" row under a calibrated row comes along, with the stage's half-width
+    # (the calibrated model runs the same sequences at the same counts)
+    half = frame.quantity.astype(str).map(lambda q: bool(_HALF_WIDTH_ROW.match(q))) & keep.shift(1, fill_value=False)
+    sub = frame[keep | half].copy()
+    sub["calibrated_value"] = sub["calibrated_value"].where(~half[keep | half], sub["simulated_value"])
     sub["simulated_value"] = sub["calibrated_value"]
     sub["consumed_by_fit"] = sub.get("calibrated_consumed_by_fit", "").fillna("")
     return judge(sub.reset_index(drop=True), ratio_tolerance, zero_tolerance).set_index(sub.index)
