@@ -196,11 +196,11 @@ inference:                      # calibrate the uncertain couplings on Figs. 2, 
     - {name: phase_qa_drag_pi2_deg, value: 2.5, sigma: 0.5, source: "main text: 2.5 deg per pi/2"}
     - {name: beta_qa_drag_tg16_ns, value: 0.6, sigma: 0.1, source: "Table S3: Q_a DRAG beta, manual tune-up"}
     - {name: beta_qb_drag_tg16_ns, value: 0.7, sigma: 0.1, source: "Table S3: Q_b DRAG beta, manual tune-up"}
-  fit: {sobol_points: 24, box: 2.5, starts: 3, max_nfev: 30, seed: 2013, importance_draws: 48}
-  profile: {parameter: lambda2_b, points: 5, span: 2.5, max_nfev: 5}   # the likelihood profile along one parameter (+ mean +- 1, 2 sd)
+  fit: {sobol_points: 16, box: 2.5, starts: 2, max_nfev: 30, seed: 2013, importance_draws: 32}
+  profile: {parameter: lambda2_b, points: 3, span: 2.5, max_nfev: 5}   # the likelihood profile along one parameter (+ mean +- 1, 2 sd)
   predictive:                   # posterior-predictive RB and QPT at t_g = tg_ns (config/README.md, "Inference")
     tg_ns: 16
-    draws: 8                    # posterior draws at reduced counts (the 68 % intervals), beside the full posterior mean
+    draws: 6                    # posterior draws at reduced counts (the 68 % intervals), beside the full posterior mean
     seed: 2016
     chunks: 2                   # jobs the members are spread over
     rb_sequences: 8             # of the RB stage's sequences (the first ones), per reduced member

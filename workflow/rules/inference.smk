@@ -58,7 +58,6 @@ rule inference_predict:
         posterior="results/inference/posterior.json",
         correlation=NOISE_FIT,
         sequences=f"results/rb/sequences/{RB['pauli_sets'][0]}.npz",
-        pulses12="results/readout/pulses12.csv",
         code=src("experiments/predictive", "analysis/predictions"),
     output:
         "results/inference/predictive_{chunk}.csv",

@@ -24,7 +24,6 @@ raw = load_device_file(p.device, p.overrides)
 post = json.loads(open(snakemake.input.posterior).read())
 arrays, _ = read_arrays(snakemake.input.sequences)
 sequences = {k: from_arrays(arrays, k, cfg["rb"]["pauli_sets"][0]) for k in ("qa", "qb")}
-pulses12 = pd.read_csv(snakemake.input.pulses12)
 settings = resolved_noise(snakemake, p.settings)
 tg = float(pred["tg_ns"])
 rows = []
@@ -34,7 +33,7 @@ for k, m in enumerate(mine, 1):
     device = resolve(with_parameters(raw, m["theta"]), cfg["rb"]["bias_point"])
     system = system_from_settings(device, cfg["numerics"], settings)
     reduced = reduced_settings(cfg, sequences, m["full"])
-    out = simulate_member(system, gate_set(device, cfg, tg), reduced, pulses12)
+    out = simulate_member(system, gate_set(device, cfg, tg), reduced)
     values = held_out_values(eps_rows(out["decays"]), qpt_rows(out["t_idle_ns"], out["qpt"]),
                              cfg["rb"]["extrapolation_points"])
     rows += [{"member": m["name"], "kind": m["kind"], "counts": "full" if m["full"] else "reduced",

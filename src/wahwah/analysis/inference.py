@@ -28,7 +28,8 @@ from scipy.stats import qmc
 from wahwah.analysis.readout import extract_populations, extract_populations_prerotated
 from wahwah.config.configtools import ConfigError, file_setting, key_path
 from wahwah.control.gateset import select_gate
-from wahwah.experiments.observables import OBSERVABLES, Setup, prerotation_maps, procedure_ends, simulate
+from wahwah.experiments.observables import (OBSERVABLES, Setup, beta_gate_times, prerotation_maps, procedure_ends,
+                                            simulate)
 from wahwah.experiments.readout import model_from_table
 from wahwah.physics.device import resolve
 from wahwah.physics.parameters import PARAMETERS, supplement_values, with_parameters
@@ -95,8 +96,10 @@ class Problem:
         return dict(zip(self.names, self.centre + self.width * np.asarray(z, float)))
 
     def predict(self, theta: dict[str, float]) -> dict[str, float]:
-        """Every observable (measured through the chain) at parameter values ``theta``."""
-        return measured_values(simulate(self.setup, with_parameters(self.raw, theta), self.ends), self.chain)
+        """Every observable (measured through the chain) at parameter values ``theta``; Q_a's DRAG beta only at
+        the gate times the observations ask for."""
+        return measured_values(simulate(self.setup, with_parameters(self.raw, theta), self.ends,
+                                        beta_gate_times(self.observations)), self.chain)
 
     def model(self, z: np.ndarray) -> np.ndarray:
         out = self.predict(self.theta(z))

@@ -235,6 +235,11 @@ def drag_beta_observables(setup: Setup, device: Device, gate_times_ns) -> dict[s
     return out
 
 
+def beta_gate_times(names) -> tuple[float, ...]:
+    """The t_g (ns) of the ``beta_qa_drag_tg<t>_ns`` observables among ``names``."""
+    return tuple(float(n[len("beta_qa_drag_tg"):-len("_ns")]) for n in names if n.startswith("beta_qa_drag_tg"))
+
+
 def simulate(setup: Setup, raw: dict, ends: dict, gate_times_ns=(16.0, 20.0, 24.0)) -> dict:
     """Every observable of the device mapping ``raw`` (at the strobe bias point, and the other bias points).
 

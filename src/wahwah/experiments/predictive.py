@@ -10,8 +10,8 @@ calibrated), at one gate time, on fewer sequences and step times:
 * RB: standard Q_a DRAG and Q_b DRAG over the first ``tb_points`` buffers (the EPS(t_s)
   extrapolation), alternating Q_a DRAG / Table S3 Wah-Wah with Q_b DRAG at t_b = t_g + 4 ns;
   mean fidelities per data point;
-* QPT: the exact process of Q_b (no readout) under true idling, Q_a DRAG RB and Q_a
-  Wah-Wah RB at ``t_idle_ns``.
+* QPT: the exact process of Q_b (no readout, no pre-rotations) under true idling, Q_a DRAG RB
+  and Q_a Wah-Wah RB at ``t_idle_ns``.
 
 Every member uses the same sequences (common random numbers): differences between
 members are the model's, not the draw's.
@@ -19,19 +19,19 @@ members are the model's, not the draw's.
 
 from __future__ import annotations
 
+import tempfile
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
 from wahwah.control.gates import pulse_virtual_z
-from wahwah.control.gateset import GateSpec, calibrate_spec, gate_from_row
+from wahwah.control.gateset import GateSpec, calibrate_spec
 from wahwah.experiments.observables import induced_phase_rad
 from wahwah.experiments.qpt import qa_train, simulate_qpt
 from wahwah.experiments.rb import Case, compensation, pulse_pairs, run_case
-from wahwah.experiments.readout import PulseSpec, superops_of
 from wahwah.experiments.rb_sequences import Sequences, draw_sequences, n_max_for, seed_for
-from wahwah.physics.device import Device, carrier_12
+from wahwah.physics.device import Device
 from wahwah.physics.engine import OpenSystem
 from wahwah.physics.model import driven_transmon
 from wahwah.physics.propagate import pulse_propagator
@@ -116,12 +116,17 @@ RB_CASES = {
 }
 
 
-def simulate_member(system: OpenSystem, table: pd.DataFrame, reduced: Reduced, pulses12: pd.DataFrame) -> dict:
-    """Decays (tidy rows of ``run_case``) and the QPT exact outputs of one member.
+def simulate_member(system: OpenSystem, table: pd.DataFrame, reduced: Reduced) -> dict:
+    """Decays (tidy rows of ``run_case``) and the QPT exact outputs of one member (``table``: :func:`gate_set`).
 
-    ``table``: :func:`gate_set`; ``pulses12``: the readout stage's 1-2 pulses (Q_b's tomography pre-rotations).
+    Each pulse's superoperators are computed once (a cache for the member's lifetime: RB and QPT share them).
     """
-    pairs = pulse_pairs(system, table)
+    with tempfile.TemporaryDirectory() as cache:
+        return _simulate_member(system, table, reduced, cache)
+
+
+def _simulate_member(system: OpenSystem, table: pd.DataFrame, reduced: Reduced, cache: str) -> dict:
+    pairs = pulse_pairs(system, table, cache)
     rows = []
     for name, case in RB_CASES.items():
         tbs = reduced.standard_tb_ns if case.mode == "standard" else (reduced.alternating_tb_ns,)
@@ -129,22 +134,10 @@ def simulate_member(system: OpenSystem, table: pd.DataFrame, reduced: Reduced, p
             r, _ = run_case(system, case, pairs, reduced.rb_sequences, reduced.tg_ns, float(tb), reduced.span_ns,
                             reduced.data_points, compensation(table, case, True))
             rows += [{**x, "case": name} for x in r]
-    qb = {}
-    for th in THETAS:
-        r = _row(table, "qb", "drag", th)
-        qb[("01", th)] = PulseSpec(*gate_from_row(r), "qb", float(r.own_phase_rad))
-        r = pulses12[(pulses12.target == "qb") & np.isclose(pulses12.tg_ns, reduced.tg_ns) & (pulses12.theta == th)].iloc[0]
-        qb[("12", th)] = PulseSpec(*gate_from_row(r), carrier_12("qb"), float(r.virtual_z_rad))
-    qb_pulses = superops_of(system, "qb", qb)
     t_idle = np.asarray(reduced.t_idle_ns, float)
-    qpt = {"true_idle": simulate_qpt(system, qb_pulses, t_idle)["channel_out"]}
+    qpt = {"true_idle": simulate_qpt(system, None, t_idle, prep_ns=reduced.tg_ns)["channel_out"]}
     for name, (carrier, env, params) in (("drag_rb", QA_DRAG), ("wahwah_rb", QA_WAHWAH)):
         rows_a = table[(table.carrier == carrier) & (table.envelope == env) & (table.parameters == params)]
-        train = qa_train(system, rows_a, reduced.qpt_sequences, reduced.qpt_tb_ns)
-        qpt[name] = simulate_qpt(system, qb_pulses, t_idle, train)["channel_out"]
+        train = qa_train(system, rows_a, reduced.qpt_sequences, reduced.qpt_tb_ns, cache_dir=cache)
+        qpt[name] = simulate_qpt(system, None, t_idle, train, prep_ns=reduced.tg_ns)["channel_out"]
     return {"decays": pd.DataFrame(rows), "qpt": qpt, "t_idle_ns": t_idle}
-
-
-def _row(table: pd.DataFrame, carrier: str, envelope: str, theta: str) -> pd.Series:
-    return table[(table.carrier == carrier) & (table.envelope == envelope) & (table.theta == theta)].iloc[0]
-

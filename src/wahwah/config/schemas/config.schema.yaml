@@ -378,19 +378,19 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          sobol_points: {type: integer, minimum: 1, default: 24}
+          sobol_points: {type: integer, minimum: 1, default: 16}
           box: {$ref: "#/$defs/positive", default: 2.5, description: global stage covers |z| <= box prior widths}
-          starts: {type: integer, minimum: 1, default: 3}
+          starts: {type: integer, minimum: 1, default: 2}
           max_nfev: {type: integer, minimum: 1, default: 30}
           seed: {type: integer, default: 2013}
-          importance_draws: {type: integer, minimum: 2, default: 48}
+          importance_draws: {type: integer, minimum: 2, default: 32}
       profile:
         type: object
         additionalProperties: false
         default: {}
         properties:
           parameter: {type: string, default: lambda2_b}
-          points: {type: integer, minimum: 3, default: 5}
+          points: {type: integer, minimum: 3, default: 3}
           span: {$ref: "#/$defs/positive", default: 2.5, description: profile over centre +- span prior widths}
           max_nfev: {type: integer, minimum: 1, default: 5}
       predictive:
@@ -399,7 +399,7 @@ properties:
         default: {}
         properties:
           tg_ns: {$ref: "#/$defs/positive", default: 16.0}
-          draws: {type: integer, minimum: 2, default: 8}
+          draws: {type: integer, minimum: 2, default: 6}
           seed: {type: integer, default: 2016}
           chunks: {type: integer, minimum: 1, default: 2}
           rb_sequences: {type: integer, minimum: 2, default: 8}
