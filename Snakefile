@@ -16,7 +16,13 @@ include: "workflow/rules/leakage.smk"
 include: "workflow/rules/rb.smk"
 include: "workflow/rules/readout.smk"
 include: "workflow/rules/qpt.smk"
-include: "workflow/rules/inference.smk"
+# The inference stage fits the supplement's model; with `model: calibrated` every stage runs on its
+# output instead, so its rules are left out (nothing may rebuild the device the other stages read).
+if RUN["model"] == "supplement":
+
+    include: "workflow/rules/inference.smk"
+
+
 include: "workflow/rules/speed_map.smk"
 include: "workflow/rules/scorecard.smk"
 include: "workflow/rules/report.smk"

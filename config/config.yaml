@@ -165,7 +165,7 @@ speed_map:                      # beyond the paper: shortest t_g meeting the thr
               optimiser_starts: 1, optimiser_max_evals: 60}   # coarse grid + Nelder-Mead of the Wah-Wah search
 
 model: supplement               # supplement: the paper's model; calibrated: every stage with the inference's posterior mean
-                                # (needs results/inference/calibrated_device.yaml from a default run first)
+                                # (needs results/inference/calibrated_device.yaml from a default run first; see config/calibrated.yaml)
 
 inference:                      # calibrate the uncertain couplings on Figs. 2, S2, S3, Table S3 and the phases (config/README.md, "Inference")
   enabled: true                 # false: no inference stage (and no predictions, sensitivity or calibrated column)

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from wahwah.physics.device import Device
-from wahwah.control.gates import CalibratedGate, calibrate
+from wahwah.control.gates import CalibratedGate, CalibrationError, calibrate
 from wahwah.physics.engine import GateSuperops, OpenSystem, gate_superops
 from wahwah.physics.model import driven_transmon
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, sampled_waveform
@@ -94,7 +94,12 @@ def calibrate_bias_point(device: Device, cfg: dict, log=print) -> tuple[pd.DataF
     rows, waves = [], []
     specs = gate_specs(cfg, device.bias_point)
     for k, spec in enumerate(specs, 1):
-        gate = calibrate_spec(device, spec, cfg["pulses"], cfg["numerics"], cfg["calibration"]["xtol"])
+        try:
+            gate = calibrate_spec(device, spec, cfg["pulses"], cfg["numerics"], cfg["calibration"]["xtol"])
+        except CalibrationError as exc:
+            raise CalibrationError(f"{device.source}: bias point {spec.bias_point}, {spec.target} {spec.envelope} "
+                                   f"{spec.theta} at t_g = {spec.tg_ns:g} ns ({spec.parameters}, beta {spec.beta_ns:g} ns):"
+                                   f" {exc}") from None
         row = gate_row(spec, gate)
         rows.append(row)
         log(f"[{k}/{len(specs)}] {spec.target} {spec.envelope} {spec.theta} tg={spec.tg_ns:g} ns "
