@@ -19,6 +19,7 @@ include: "workflow/rules/qpt.smk"
 include: "workflow/rules/inference.smk"
 include: "workflow/rules/speed_map.smk"
 include: "workflow/rules/scorecard.smk"
+include: "workflow/rules/beyond.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -164,6 +164,22 @@ speed_map:                      # beyond the paper: shortest t_g meeting the thr
   landscape: {Am_min: -1.0, Am_max: 1.0, n_Am: 11, fm_min_MHz: 0.0, fm_max_MHz: 150.0, n_fm: 11,
               optimiser_starts: 1, optimiser_max_evals: 60}   # coarse grid + Nelder-Mead of the Wah-Wah search
 
+beyond:                         # beyond the paper: robustness and AWG realism (config/README.md, "Robustness and AWG realism")
+  enabled: false                # true: `rule all` builds it too; `snakemake --cores 2 beyond` builds it either way
+  bias_point: 1                 # operating points of this bias point, at every gate_times_ns
+  families: [drag, wahwah]      # drag: gates table (calibrated); wahwah: wahwah_optima.csv *_opt (registry: experiments/robustness.py)
+  thetas: [pi, pi/2]
+  delta_error_MHz: 5.0          # Q_b f12 moved by +- this (delta error)
+  amplitude_error: 0.02         # A_theta scaled by 1 +- this
+  max_P2b: 1.0e-3               # robustness width: the delta-error range with max_phi P2b below this
+  width: {max_MHz: 20.0, step_MHz: 0.25}   # scan of the width (edges bisected)
+  awg:                          # the AWG model (wahwah.physics.awg): samples -> DAC bits -> zero-order hold -> low-pass
+    sample_rate_GSps: null      # null: pulses.sample_rate_GSps (the clock of results/waveforms/)
+    filter: first_order         # first_order (RC) or gaussian
+    bandwidth_MHz: 100.0        # 3 dB bandwidth of the low-pass
+    bits: [8, 10, 14]           # DAC resolutions, one case each
+    full_scale_MHz: null        # DAC full scale (Omega / 2pi); null: each pulse's largest |I| or |Q| sample
+
 model: supplement               # supplement: the paper's model; calibrated: every stage with the inference's posterior mean
                                 # (needs results/inference/calibrated_device.yaml from a default run first)
 

@@ -337,6 +337,56 @@ properties:
           n_fm: {type: integer, minimum: 2, default: 11}
           optimiser_starts: {type: integer, minimum: 1, default: 1}
           optimiser_max_evals: {type: integer, minimum: 10, default: 60}
+  beyond:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      beyond the paper: robustness of the pulse families to delta, amplitude and Q_b frequency errors, and the
+      cost of an AWG's playback (target beyond; config/README.md, "Robustness and AWG realism")
+    properties:
+      enabled: {type: boolean, default: false, description: "true: rule all builds the robustness table and figure"}
+      bias_point: {type: integer, default: 1, description: operating points of this bias point (one of bias_points)}
+      families:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [drag, wahwah]}
+        default: [drag, wahwah]
+      thetas:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/theta"}
+        default: [pi, pi/2]
+      delta_error_MHz: {$ref: "#/$defs/positive", default: 5.0, description: Q_b f12 moved by +- this}
+      amplitude_error: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.02, description: A_theta scaled by 1 +- this}
+      max_P2b: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 1.0e-3, description: threshold of the robustness width}
+      width:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: delta-error scan of the robustness width, 0, +-step, ... up to +-max_MHz (edges bisected)
+        properties:
+          max_MHz: {$ref: "#/$defs/positive", default: 20.0}
+          step_MHz: {$ref: "#/$defs/positive", default: 0.25}
+      awg:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the AWG model (wahwah.physics.awg)
+        properties:
+          sample_rate_GSps: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null, description: "null: pulses.sample_rate_GSps"}
+          filter: {type: string, enum: [first_order, gaussian], default: first_order}
+          bandwidth_MHz: {$ref: "#/$defs/positive", default: 100.0, description: 3 dB bandwidth of the low-pass}
+          bits:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: integer, minimum: 2}
+            default: [8, 10, 14]
+            description: DAC resolutions, each a case (the smallest also in the combined case)
+          full_scale_MHz: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null, description: "DAC full scale (Omega / 2pi); null: the largest |I| or |Q| sample of each pulse"}
   model:
     type: string
     enum: [supplement, calibrated]
