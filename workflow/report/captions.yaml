@@ -163,6 +163,17 @@ figures:
       max_φ P2b; dotted: the speed limit 2π/δ; stars: the paper's bias points at t_g = {sm_operating} ns.
       Optional (speed_map.enabled), since it costs minutes.
 
+  robustness:
+    shows: leakage and gate error under device errors and AWG playback
+    caption: >-
+      Robustness of each family's operating point at bias point {rob_bias} (DRAG red, optimised
+      Wah-Wah blue; t_g = {gate_times} ns). (a, b) max_φ P2b after the four-pulse train against an
+      error of δ (Q_b's f12 moved), π and π/2 pulses; grey: ±{rob_delta} MHz; dotted: {rob_max_p2b},
+      the threshold of the robustness width. (c, d) max_φ P2b and gate error (up to a virtual Z) at
+      nominal, δ ± {rob_delta} MHz, A_θ ± {rob_amp_pct} %, averaged over Q_b's quasi-static frequency
+      noise, and played by an AWG: zero-order hold at {rob_rate} GS/s, a {rob_bw} MHz {rob_filter}
+      low-pass, {rob_bits}-bit DAC and all together; nothing re-calibrated. Optional (beyond.enabled).
+
   rb_decays:
     shows: fidelity decays behind Fig. 3 and their fits
     caption: >-
@@ -260,3 +271,4 @@ tables:  # name -> what the table holds (a few words)
   inference: "fitted couplings: prior and posterior"
   predictions: "train and held-out numbers, both models beside the paper"
   speed_limit_map: "shortest t_g meeting the thresholds per δ, θ and envelope"
+  robustness: "max_φ P2b and gate error per family, t_g, θ under δ, amplitude, Q_b-noise and AWG cases; δ widths"

@@ -8,10 +8,6 @@ from wahwah.control.speed_map import probe_settings
 from wahwah.experiments.robustness import FAMILIES
 
 BEYOND = RUN["beyond"]
-if BEYOND["bias_point"] not in BIAS_POINTS:
-    raise WorkflowError(f"invalid configuration: "
-                        f"{file_setting(['beyond', 'bias_point'], configfiles_by_precedence(), 'config/config.yaml')}: "
-                        f"key 'beyond.bias_point': {BEYOND['bias_point']} is not simulated; allowed: {BIAS_POINTS}")
 # The file of each table a family of the registry reads (input of that name; a new family adds its own).
 BEYOND_FAMILY_TABLES = {"gates": f"results/gates/bias{BEYOND['bias_point']}.csv",
                         "optima": "results/tables/wahwah_optima.csv"}

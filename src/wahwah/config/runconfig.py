@@ -71,6 +71,8 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
         fail(["decoherence", "idling", "t_max_us"], f"must not exceed decoherence.t_max_us = {dec['t_max_us']}")
     check_rb(cfg, counts, fail)
     check_qpt(cfg, fail)
+    if cfg["beyond"]["bias_point"] not in cfg["bias_points"]:
+        fail(["beyond", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
     if float(cfg["readout"]["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
         fail(["readout", "tg_ns"], f"{cfg['readout']['tg_ns']} is not one of gate_times_ns {cfg['gate_times_ns']}")
     land = cfg["landscape"]

@@ -204,6 +204,10 @@ def robustness(device: Device, tables: dict[str, pd.DataFrame], settings: dict, 
             for theta in settings["thetas"]:
                 panel = make_panel(device, float(tg), theta, pulses, numerics, probe)
                 shape, amp = family.pulse(tables[family.table], settings["bias_point"], float(tg), theta, pulses)
+                if not np.all(np.isfinite([amp, shape.Am, shape.fm_MHz, shape.beta_ns])):
+                    if log:
+                        log(f"{family.label} t_g = {tg:g} ns {theta}: no operating point (NaN in its table), skipped")
+                    continue
                 keys = {"family": name, "theta": theta, "tg_ns": float(tg)}
 
                 def row(group, case, value, unit, p2b, error, low=np.nan, high=np.nan):
