@@ -94,7 +94,8 @@ def test_gaussian_filter_half_power_at_the_bandwidth_and_keeps_the_area():
 
 
 def test_bad_awg_settings_are_refused():
-    for kwargs, key in (({"bandwidth_MHz": -1.0}, "bandwidth_MHz"), ({"bits": 0}, "bits"), ({"filter": "rc"}, "filter")):
+    for kwargs, key in (({"bandwidth_MHz": -1.0}, "bandwidth_MHz"), ({"bits": 0}, "bits"),
+                        ({"filter": "rc"}, "filter")):
         with pytest.raises(ValueError, match=key):
             AWG(1.0, **kwargs)
 
@@ -150,5 +151,15 @@ def test_robustness_rows_reproduce_the_landscape_and_the_gate_is_blind_to_qb(dev
     assert len(scan) == 5
 
 
-def test_every_family_reads_a_named_table():
-    assert {f.table for f in FAMILIES.values()} == {"gates", "optima"}
+def test_drag_family_reads_the_calibrated_gates_row(device, panel):
+    drag = Shape(16.0, 0.0, 0.0, 0.7, sigma_ns=4.0)
+    amp = area_amplitude(drag, THETAS["pi"], panel.lambda1)
+    row = {"bias_point": 1, "tg_ns": 16.0, "theta": "pi", "target": "qa", "envelope": "drag", "sigma_ns": 4.0,
+           "edge_offset": False, "beta_ns": 0.7, "A_theta_MHz": amp * MHZ_PER_RAD_NS}
+    gates = pd.DataFrame([{**row, "parameters": "paper", "beta_ns": 0.6}, {**row, "parameters": "calibrated"}])
+    shape, a = FAMILIES["drag"].pulse(gates, 1, 16.0, "pi", PULSES)
+    assert (shape, a) == (drag, pytest.approx(amp))
+    p2b, _ = leakage(panel, envelopes(panel, [0.0], [0.0]), [amp], [0.7])
+    assert max_P2b(panel, slot_envelopes(panel, shape, a, None)) == pytest.approx(p2b[0], rel=1e-9)
+    with pytest.raises(ValueError, match="0 rows"):
+        FAMILIES["drag"].pulse(gates, 1, 20.0, "pi", PULSES)

@@ -17,9 +17,9 @@ REPORT_CATEGORIES = {"scorecard": "1. Scorecard", "main": "2. Main-text figures"
                      "supplement": "3. Supplementary figures", "beyond": "4. Beyond the paper",
                      "tables": "5. Tables"}
 # Figures beyond the paper, in the order of the stages that make them; others follow by name.
-REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "robustness", "rb_decays",
-                       "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget", "inference", "predictions",
-                       "sensitivity"]
+REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "robustness",
+                       "rb_decays", "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget", "inference",
+                       "predictions", "sensitivity"]
 REPORT_CAPTIONS = yaml.safe_load((REPORT_DIR / "captions.yaml").read_text())
 
 
@@ -138,7 +138,8 @@ CAPTION_VALUES = {
     "rob_amp_pct": (_num(100 * _cfg("beyond", "amplitude_error"))
                     if isinstance(_cfg("beyond", "amplitude_error"), (int, float)) else "?"),
     "rob_max_p2b": _num(_cfg("beyond", "max_P2b")),
-    "rob_rate": _num(_cfg("beyond", "awg", "sample_rate_GSps", default=None) or _cfg("pulses", "sample_rate_GSps")),
+    "rob_rate": _num(_cfg("beyond", "awg", "sample_rate_GSps", default=None)
+                     or _cfg("pulses", "sample_rate_GSps")),
     "rob_bw": _num(_cfg("beyond", "awg", "bandwidth_MHz")),
     "rob_filter": str(_cfg("beyond", "awg", "filter")).replace("_", "-"),
     "rob_bits": "/".join(_num(b) for b in _cfg("beyond", "awg", "bits", default=["?"])),
