@@ -164,6 +164,15 @@ speed_map:                      # beyond the paper: shortest t_g meeting the thr
   landscape: {Am_min: -1.0, Am_max: 1.0, n_Am: 11, fm_min_MHz: 0.0, fm_max_MHz: 150.0, n_fm: 11,
               optimiser_starts: 1, optimiser_max_evals: 60}   # coarse grid + Nelder-Mead of the Wah-Wah search
 
+optimal:                        # `wahwah design --family optimal`: sine-series Q_a pulses as played (config/README.md, "Optimal pulses")
+  basis: 12                     # sine terms per quadrature, 2 <= K <= t_g * sample_rate_GSps
+  max_amplitude_MHz: 100.0      # bound on |Omega| / 2pi of the played samples (soft penalty; true peak reported)
+  leakage_weight: 1.0           # weight of the smooth max over phi of P2b beside the gate error
+  smooth_max_power: 16.0        # q of (mean_phi P2b^q)^(1/q), the surrogate of max_phi P2b
+  random_starts: 2              # seeded random starts beside the DRAG and Wah-Wah starts
+  max_iterations: 300           # L-BFGS-B iterations per start
+  seed: 1
+
 model: supplement               # supplement: the paper's model; calibrated: every stage with the inference's posterior mean
                                 # (needs results/inference/calibrated_device.yaml from a default run first)
 

@@ -5,6 +5,7 @@ report, io), never the figures or the workflow. Frequencies f = omega / 2pi: GHz
 transitions, MHz for delta, A_theta and f_m; times in ns.
 
     wahwah design DEVICE.yaml --bias-point 1 --tg 16 --theta pi   # best Wah-Wah pulse vs DRAG
+    wahwah design ... --family optimal --waveform OUT.csv         # optimal sine-series pulse, as played
     wahwah check config/config.yaml [MORE.yaml ...]                # validate as the workflow does
     wahwah device DEVICE.yaml [--bias-point N]                     # frequencies, delta, couplings
 """
@@ -12,6 +13,7 @@ transitions, MHz for delta, A_theta and f_m; times in ns.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 
@@ -24,9 +26,10 @@ from wahwah.config.runconfig import table_key, validate_run_config
 from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.control.landscape import grid_axes, landscape, make_panel
 from wahwah.control.optima import optimum_row
+from wahwah.control.optimal import optimise as optimise_optimal, peak_MHz, quality
 from wahwah.io import write_table
 from wahwah.physics.device import TRANSMONS, Device, resolve
-from wahwah.physics.pulses import THETAS
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, sampled_waveform
 from wahwah.report.device_summary import device_summary
 
 DEFAULT_GRID = 21  # A_m x f_m points of `design` (the workflow's Fig. S3 grid is 41 x 41)
@@ -100,7 +103,8 @@ def cmd_device(args) -> int:
 
 # Settings the command line sets, for error messages: key path -> option.
 CLI_KEYS = {("bias_points",): "--bias-point", ("gate_times_ns",): "--tg", ("numerics", "levels"): "--levels",
-            ("landscape", "n_Am"): "--grid", ("landscape", "n_fm"): "--grid"}
+            ("landscape", "n_Am"): "--grid", ("landscape", "n_fm"): "--grid", ("optimal", "basis"): "--basis",
+            ("optimal", "max_amplitude_MHz"): "--max-amplitude-MHz"}
 
 
 def design_settings(args) -> tuple[dict, Device]:
@@ -118,6 +122,8 @@ def design_settings(args) -> tuple[dict, Device]:
     if args.levels is not None:
         cfg["numerics"] = {**cfg["numerics"], "levels": args.levels}
     cfg["landscape"] = {**cfg.get("landscape", {}), "n_Am": args.grid, "n_fm": args.grid}
+    overrides = {"basis": args.basis, "max_amplitude_MHz": args.max_amplitude_MHz}
+    cfg["optimal"] = {**cfg.get("optimal", {}), **{k: v for k, v in overrides.items() if v is not None}}
 
     def where(parts: list) -> str:
         for key, option in CLI_KEYS.items():
@@ -131,6 +137,15 @@ def design_settings(args) -> tuple[dict, Device]:
     if abs(k - round(k)) > 1e-9:
         raise ConfigError(f"command line (--grid): key 'landscape.n_Am': {args.grid} points from A_m = {land['Am_min']} to "
                           f"{land['Am_max']} miss A_m = 0 (the DRAG column); allowed: e.g. an odd number on [-1, 1]")
+    if args.family == "optimal":
+        rate, K = run["pulses"]["sample_rate_GSps"], run["optimal"]["basis"]
+        samples = args.tg * rate
+        if abs(samples - round(samples)) > 1e-9:
+            raise ConfigError(f"command line (--tg): t_g = {args.tg:g} ns is {samples:g} samples at "
+                              f"pulses.sample_rate_GSps = {rate:g}; allowed: a whole number of samples")
+        if K > round(samples):
+            raise ConfigError(f"{where(['optimal', 'basis'])}: key 'optimal.basis': {K} sine terms exceed the "
+                              f"{round(samples)} samples of the pulse; allowed: 2 to {round(samples)}")
     raw = load_device_file(args.device, run["device_overrides"], where(["device_overrides"]))
     return run, resolve(raw, args.bias_point, args.device)
 
@@ -188,6 +203,8 @@ def cmd_design(args) -> int:
     print(f"  Wah-Wah / DRAG leakage: 1/{ratio:.3g}; gate-error cap {row['gate_error_cap']:.3g}; "
           f"landscape {int(grid['valid'].sum())}/{grid['valid'].size} valid points in {t_grid:.1f} s, "
           f"optimiser ({land['optimiser_starts']} valley start(s){' + Table S3' if paper else ''}) {t_opt:.1f} s")
+    if args.family == "optimal":
+        design_optimal(args, run, panel, row, grid, Am, keys)
     if args.csv:
         write_table(args.csv, pd.DataFrame([row]),
                     {**keys, "device": args.device, "device_name": device.name, "landscape": land,
@@ -195,6 +212,45 @@ def cmd_design(args) -> int:
                      "numerics": run["numerics"], "config": list(args.config or [])})
         print(f"  wrote {args.csv}")
     return 0
+
+
+def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray, keys: dict) -> None:
+    """Optimise the sine-series pulse from DRAG and the Wah-Wah optimum; print all three as played (and write
+    the optimal pulse's samples to --waveform)."""
+    rate, settings = run["pulses"]["sample_rate_GSps"], run["optimal"]
+    zero = int(np.argmin(np.abs(Am)))
+    seeds = {"DRAG": (panel.shape(0.0, 0.0, row["beta_ns_drag"]), grid["A_theta_MHz"][zero, 0] / MHZ_PER_RAD_NS),
+             "Wah-Wah": (panel.shape(row["Am_opt"], row["fm_MHz_opt"], row["beta_ns_opt"]),
+                         row["A_theta_MHz_opt"] / MHZ_PER_RAD_NS)}
+    start = time.perf_counter()
+    best = optimise_optimal(panel, settings, seeds, rate)
+    elapsed = time.perf_counter() - start
+    pulses = {**seeds, "optimal": (best.pulse, 1.0)}
+    played = {name: {**quality(panel, p, a, rate), "peak": peak_MHz(p, a, panel.tg_ns, rate)}
+              for name, (p, a) in pulses.items()}
+    smooth = {name: quality(panel, p, a) for name, (p, a) in pulses.items()}
+    print(f"  as played (zero-order hold at {rate:g} GS/s) | continuous envelope:")
+    print(f"  {'':<9}{'max_phi P2b':>13}{'gate error':>13}{'peak (MHz)':>12} |{'max_phi P2b':>13}{'gate error':>13}")
+    for name in pulses:
+        p, c = played[name], smooth[name]
+        print(f"  {name:<9}{p['max_P2b']:>13.3e}{p['gate_error']:>13.3e}{p['peak']:>12.2f} |"
+              f"{c['max_P2b']:>13.3e}{c['gate_error']:>13.3e}")
+    starts = ", ".join(f"{r['start']} {r['objective']:.2f}" for r in best.starts)
+    print(f"  optimal: {settings['basis']} sine terms per quadrature, bound {settings['max_amplitude_MHz']:g} MHz; "
+          f"log objective by start: {starts}; {elapsed:.1f} s")
+    if args.waveform:
+        wave = sampled_waveform(best.pulse, 1.0, rate)
+        parameters = json.dumps({"basis": "sin(k pi t / t_g), k = 1..K",
+                                 "I_MHz": (best.pulse.coefficients[0] * MHZ_PER_RAD_NS).round(9).tolist(),
+                                 "Q_MHz": (best.pulse.coefficients[1] * MHZ_PER_RAD_NS).round(9).tolist()})
+        for key, value in reversed([("bias_point", keys["bias_point"]), ("tg_ns", keys["tg_ns"]), ("target", "qa"),
+                                    ("envelope", "optimal"), ("theta", keys["theta"]), ("parameters", parameters)]):
+            wave.insert(0, key, value)
+        write_table(args.waveform, wave, {**keys, "device": args.device, "optimal": settings, "sample_rate_GSps": rate,
+                                          "max_P2b": played["optimal"]["max_P2b"],
+                                          "gate_error": played["optimal"]["gate_error"],
+                                          "peak_MHz": played["optimal"]["peak"], "config": list(args.config or [])})
+        print(f"  wrote {args.waveform}")
 
 
 # --- parser -----------------------------------------------------------------------------------
@@ -236,6 +292,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--csv", metavar="OUT.csv",
                    help="write the optimum as one row of the optima table (results/tables/wahwah_optima.csv "
                         "columns) and its settings to OUT.csv.json")
+    p.add_argument("--family", choices=["wahwah", "optimal"], default="wahwah",
+                   help="wahwah: the Wah-Wah optimum beside DRAG; optimal: also a sine-series pulse optimised as "
+                        "played (config key optimal; config/README.md, 'Optimal pulses'), all three quoted from "
+                        "their samples at pulses.sample_rate_GSps (default: %(default)s)")
+    p.add_argument("--basis", type=int, default=None, metavar="K",
+                   help="sine terms per quadrature of --family optimal, 2 <= K <= t_g x sample rate "
+                        "(default: optimal.basis)")
+    p.add_argument("--max-amplitude-MHz", type=float, default=None, metavar="A",
+                   help="bound on |Omega|/2pi (MHz) of --family optimal, > 0 (default: optimal.max_amplitude_MHz)")
+    p.add_argument("--waveform", metavar="OUT.csv",
+                   help="with --family optimal: write its samples (results/waveforms/ columns, envelope "
+                        "'optimal') to OUT.csv and its settings and numbers to OUT.csv.json")
     p.set_defaults(func=cmd_design)
 
     p = sub.add_parser(

@@ -37,6 +37,18 @@ def node_times(tg_ns: float, dt_ns: float) -> tuple[np.ndarray, float]:
     return np.arange(n)[None, :] * h + np.array(_NODES)[:, None] * h, h
 
 
+def held_step_ns(tg_ns: float, dt_ns: float, rate_GSps: float) -> float:
+    """Magnus step (ns) no longer than dt that divides every sample of a clock of ``rate_GSps`` over [0, tg].
+
+    On such steps a zero-order-held pulse (:func:`wahwah.physics.pulses.zero_order_hold`) is
+    constant, so the Magnus scheme is exact for it. Raises ValueError unless t_g * rate is an integer.
+    """
+    samples = tg_ns * rate_GSps
+    if samples < 1 or abs(samples - round(samples)) > 1e-9:
+        raise ValueError(f"t_g = {tg_ns:g} ns is not a whole number of samples at {rate_GSps:g} GS/s")
+    return 1.0 / (rate_GSps * n_steps(1.0 / rate_GSps, dt_ns))
+
+
 def step_propagators(op: DrivenTransmon, shape: Shape, amplitude: float, dt_ns: float,
                      phase_rad: float = 0.0) -> np.ndarray:
     """Propagator of each Magnus step of a pulse (n, d, d), in the carrier frame."""

@@ -86,6 +86,15 @@ def rotate(omega_i: np.ndarray, omega_q: np.ndarray, phase_rad: float):
     return omega_i * c - omega_q * s, omega_i * s + omega_q * c
 
 
+def zero_order_hold(t_ns, rate_GSps: float) -> np.ndarray:
+    """Time (ns) of the sample an AWG clocked at ``rate_GSps`` plays at t: sample k = floor(t rate), held over
+    [k, k + 1) / rate and taken at its midpoint (k + 1/2) / rate as in :func:`sampled_waveform`.
+
+    ``envelope(zero_order_hold(t, rate))`` is the envelope as played (zero-order hold).
+    """
+    return (np.floor(np.asarray(t_ns, float) * rate_GSps) + 0.5) / rate_GSps
+
+
 def sampled_waveform(shape: Shape, amplitude: float, rate_GSps: float, phase_rad: float = 0.0) -> pd.DataFrame:
     """(I, Q) samples on a clock of ``rate_GSps``, sample k at t = (k + 1/2)/rate.
 

@@ -337,6 +337,21 @@ properties:
           n_fm: {type: integer, minimum: 2, default: 11}
           optimiser_starts: {type: integer, minimum: 1, default: 1}
           optimiser_max_evals: {type: integer, minimum: 10, default: 60}
+  optimal:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      optimal Q_a pulses of `wahwah design --family optimal`: a sine series per quadrature, optimised as played
+      (zero-order hold at pulses.sample_rate_GSps) by multi-start L-BFGS-B (config/README.md, "Optimal pulses")
+    properties:
+      basis: {type: integer, minimum: 2, default: 12, description: "sine terms sin(k pi t / t_g), k = 1..K, per quadrature; >= 2 (k = 1 the even lobe, k = 2 the odd DRAG-like term), <= t_g * sample rate"}
+      max_amplitude_MHz: {$ref: "#/$defs/positive", default: 100.0, description: bound on |Omega| / 2pi of the played samples (soft penalty)}
+      leakage_weight: {type: number, minimum: 0, default: 1.0, description: weight of the smooth max over phi of P2b beside the gate error}
+      smooth_max_power: {type: number, minimum: 1, default: 16.0, description: "q of the surrogate (mean_phi P2b^q)^(1/q) of max_phi P2b"}
+      random_starts: {type: integer, minimum: 0, default: 2, description: seeded random starts beside DRAG and Wah-Wah}
+      max_iterations: {type: integer, minimum: 1, default: 300, description: L-BFGS-B iterations per start}
+      seed: {type: integer, minimum: 0, default: 1, description: seed of the random starts}
   model:
     type: string
     enum: [supplement, calibrated]

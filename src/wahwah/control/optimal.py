@@ -1,0 +1,282 @@
+"""Optimal Q_a pulses: a sine series per quadrature, exact (GRAPE) gradients, multi-start L-BFGS-B.
+
+Omega_I(t) = sum_k c_Ik sin(k pi t / t_g), Omega_Q likewise, k = 1..K (rad/ns): zero at both
+edges, no frequency above K / (2 t_g). The pulse is optimised as the AWG plays it: the series
+sampled at the clock's sample midpoints and held (:func:`wahwah.physics.pulses.zero_order_hold`),
+propagated by the engine's fourth-order Magnus steps aligned to the samples (exact for a held
+pulse), on the landscape panel's two operators (Q_a under its carrier: the gate; Q_b under
+Q_a's carrier: the leakage of the 4-pulse train). ``rate_GSps=None`` takes the continuous
+series on the panel's own steps instead (the sesolve cross-check).
+
+Objective: log(E + w S_q + pen), E the gate error up to a virtual Z
+(:func:`wahwah.control.gates.gate_errors`), S_q = (mean_phi P2b^q)^(1/q) a smooth surrogate of the max
+over the panel's phases of the train's final P2b (:func:`wahwah.control.landscape.train_leakage`;
+S_q <= max, -> max as q grows; the true max is reported), pen = 10 sum_samples
+max(0, |Omega|^2 / A_max^2 - 1)^2 a smooth penalty on the played samples above the bound (a
+soft bound: the true peak is reported). Gradients are exact: each Magnus step is two
+exponentials exp(-i h G), G = h0 / 2 + a hx + b hy linear in the node amplitudes,
+differentiated through the eigendecomposition of G (Daleckii-Krein divided differences) and
+accumulated by forward and backward products (GRAPE).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import minimize
+
+from wahwah.control.gates import gate_errors
+from wahwah.control.landscape import INITIAL_STATES, Panel, fast_propagators, train_leakage
+from wahwah.physics.model import DrivenTransmon
+from wahwah.physics.propagate import _A1, _A2, embed, held_step_ns, node_times, phase_rotation
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, zero_order_hold
+
+PENALTY = 10.0  # weight of the amplitude penalty (per sample, in units of (|Omega|^2 / A_max^2 - 1)^2)
+
+
+def sine_basis(tg_ns: float, K: int, t_ns) -> np.ndarray:
+    """sin(k pi t / t_g), k = 1..K, at times t (ns): (K, *t.shape); zero outside [0, t_g]."""
+    t = np.asarray(t_ns, float)
+    k = np.arange(1, K + 1).reshape((K,) + (1,) * t.ndim)
+    return np.where((t >= 0) & (t <= tg_ns), np.sin(k * np.pi * t / tg_ns), 0.0)
+
+
+@dataclass(frozen=True)
+class SineSeries:
+    """A pulse of the basis: ``coefficients`` (2, K) of Omega_I and Omega_Q in rad/ns; behaves as a unit Shape."""
+
+    tg_ns: float
+    coefficients: np.ndarray
+
+    def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(Omega_I, Omega_Q) in rad/ns at times t (ns)."""
+        s = sine_basis(self.tg_ns, self.coefficients.shape[1], t)
+        out = np.tensordot(self.coefficients, s, axes=(1, 0))
+        return out[0], out[1]
+
+
+def node_grid(tg_ns: float, dt_ns: float, rate_GSps: float | None) -> tuple[np.ndarray, np.ndarray, float]:
+    """(node times (2, n), times (2, n) at which the envelope is taken, step h) of a pulse as played.
+
+    ``rate_GSps``: zero-order hold at that clock on steps aligned to its samples; None: continuous.
+    """
+    if rate_GSps is None:
+        times, h = node_times(tg_ns, dt_ns)
+        return times, times, h
+    times, h = node_times(tg_ns, held_step_ns(tg_ns, dt_ns, rate_GSps))
+    return times, zero_order_hold(times, rate_GSps), h
+
+
+def quality(panel: Panel, pulse, amplitude: float = 1.0, rate_GSps: float | None = None) -> dict:
+    """max over the panel's phases of the train's P2b, its phase, and the gate error of ``pulse`` (a Shape or
+    :class:`SineSeries`) with ``amplitude`` (rad/ns), as played at ``rate_GSps`` (None: continuous)."""
+    _, at, h = node_grid(panel.tg_ns, panel.dt_ns, rate_GSps)
+    wi, wq = (amplitude * np.asarray(e)[None] for e in pulse.unit_envelopes(at))
+    p2 = train_leakage(panel, fast_propagators(panel.op_b, wi, wq, h))[0]
+    k = int(np.argmax(p2))
+    u_a = fast_propagators(panel.op_a, wi, wq, h, qubit_block=True)
+    return {"max_P2b": float(p2[k]), "phase_of_max_rad": float(panel.phases[k]),
+            "gate_error": float(gate_errors(u_a, panel.theta)[0])}
+
+
+def peak_MHz(pulse, amplitude: float, tg_ns: float, rate_GSps: float | None) -> float:
+    """Largest |Omega| / 2pi (MHz): over the samples at ``rate_GSps``, or on a 1 ps grid if None."""
+    t = (np.arange(round(tg_ns * rate_GSps)) + 0.5) / rate_GSps if rate_GSps else np.linspace(0, tg_ns, 1 + round(1e3 * tg_ns))
+    i, q = pulse.unit_envelopes(t)
+    return float(amplitude * np.max(np.hypot(i, q)) * MHZ_PER_RAD_NS)
+
+
+# Exact gradients.
+
+def propagate_with_adjoint(op: DrivenTransmon, a: np.ndarray, b: np.ndarray, h: float):
+    """(U, backward) of the exponentials exp(-i h (h0 / 2 + a_j hx + b_j hy)), j = 0..M-1 in time order.
+
+    ``backward(W)`` returns (df/da, df/db) (M,) of any real f with df = Re Tr(W^dagger dU).
+    """
+    g = 0.5 * op.h0 + a[:, None, None] * op.hx + b[:, None, None] * op.hy
+    w, v = np.linalg.eigh(g)
+    vh = np.swapaxes(v.conj(), -1, -2)
+    ex = (v * np.exp(-1j * h * w)[:, None, :]) @ vh
+    m, d = len(a), op.levels
+    before = np.empty((m, d, d), complex)  # E_{j-1} ... E_0
+    acc = np.eye(d, dtype=complex)
+    for j in range(m):
+        before[j] = acc
+        acc = ex[j] @ acc
+
+    def backward(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        after = np.empty((m, d, d), complex)  # (E_{M-1} ... E_{j+1})^dagger W
+        q = W
+        for j in range(m - 1, -1, -1):
+            after[j] = q
+            q = ex[j].conj().T @ q
+        bt = vh @ after @ np.swapaxes(before.conj(), -1, -2) @ v
+        mean, diff = w[:, :, None] + w[:, None, :], w[:, :, None] - w[:, None, :]
+        phi = -1j * h * np.exp(-0.5j * h * mean) * np.sinc(h * diff / (2 * np.pi))  # (e_k - e_l) / (w_k - w_l)
+        kernel = bt.conj() * phi
+        return (np.real(np.sum(kernel * (vh @ op.hx @ v), axis=(1, 2))),
+                np.real(np.sum(kernel * (vh @ op.hy @ v), axis=(1, 2))))
+
+    return acc, backward
+
+
+def gate_error_adjoint(u: np.ndarray, theta: float) -> tuple[float, np.ndarray]:
+    """(gate error of ``u`` (d, d) up to a virtual Z, W with d(error) = Re Tr(W^dagger dU))."""
+    c, s = np.cos(theta / 2), np.sin(theta / 2)
+    x, y = c * u[0, 0] + 1j * s * u[0, 1], c * u[1, 1] + 1j * s * u[1, 0]
+    total = abs(x) + abs(y)
+    xh, yh = (z / abs(z) if abs(z) > 0 else 0.0 for z in (x, y))
+    W = np.zeros_like(u)
+    W[:2, :2] = -u[:2, :2] / 3
+    W[0, 0] -= total / 3 * c * xh
+    W[0, 1] += total / 3 * 1j * s * xh
+    W[1, 1] -= total / 3 * c * yh
+    W[1, 0] += total / 3 * 1j * s * yh
+    return float(gate_errors(u, theta)), W
+
+
+def train_adjoint(panel: Panel, u: np.ndarray, weights) -> tuple[np.ndarray, np.ndarray]:
+    """(P2b (P,) of the panel's train per phase, W of d(sum_p weights_p P2b_p) = Re Tr(W^dagger dU)).
+
+    ``weights``: a function of P2b (P,) giving the weights (P,). The states of :func:`train_leakage`
+    (up to a diagonal phase), with the adjoint states carried back through the train.
+    """
+    op = panel.op_b
+    rotate = phase_rotation(op.levels, -panel.phases)  # (P, d)
+    step = rotate * np.exp(-1j * op.energies * panel.buffer_ns)
+    x = rotate * embed(INITIAL_STATES["qb"], op.levels)
+    inputs = []
+    for k in range(panel.n_pulses):
+        inputs.append(x)
+        psi = x @ u.T
+        x = psi * step
+    p2 = np.abs(psi[:, 2]) ** 2
+    lam = np.zeros_like(psi)
+    lam[:, 2] = weights(p2) * psi[:, 2]
+    W = np.zeros_like(u)
+    for k in range(panel.n_pulses - 1, -1, -1):
+        W += 2 * lam.T @ inputs[k].conj()
+        lam = step.conj() * (lam @ u.conj())
+    return p2, W
+
+
+def smooth_max(p: np.ndarray, power: float) -> tuple[float, np.ndarray]:
+    """((mean p^q)^(1/q), its gradient) of p >= 0, q = ``power``: <= max p, within n^(-1/q) of it."""
+    top = float(np.max(p))
+    if top <= 0:
+        return 0.0, np.zeros_like(p)
+    r = p / top
+    mean = float(np.mean(r**power))
+    return top * mean ** (1 / power), mean ** (1 / power - 1) * r ** (power - 1) / len(p)
+
+
+@dataclass
+class Objective:
+    """The objective of :mod:`wahwah.control.optimal` over x = c / A_max (2K,), with its exact gradient."""
+
+    panel: Panel
+    K: int
+    max_amplitude: float  # rad/ns
+    leakage_weight: float
+    power: float
+    rate_GSps: float | None
+    evaluations: int = 0
+    _nodes: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self):
+        _, at, self.h = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
+        s = sine_basis(self.panel.tg_ns, self.K, at)  # (K, 2, n)
+        # exponent coefficients (2n, K), time order: first (A2, A1) then second (A1, A2) exponential of each step
+        self.steps = np.stack([_A2 * s[:, 0] + _A1 * s[:, 1], _A1 * s[:, 0] + _A2 * s[:, 1]], axis=-1)
+        self.steps = self.steps.reshape(self.K, -1).T
+        self._nodes = s
+        tg = self.panel.tg_ns
+        t = (np.arange(round(tg * self.rate_GSps)) + 0.5) / self.rate_GSps if self.rate_GSps else at.ravel()
+        self.samples = sine_basis(tg, self.K, t).T  # (N, K): where the amplitude bound applies
+
+    def pulse(self, x: np.ndarray) -> SineSeries:
+        return SineSeries(self.panel.tg_ns, self.max_amplitude * np.reshape(x, (2, self.K)))
+
+    def project(self, pulse, amplitude: float = 1.0) -> np.ndarray:
+        """x of the least-squares fit of ``pulse`` (a Shape) at the nodes, as played."""
+        _, at, _ = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
+        basis = self._nodes.reshape(self.K, -1).T
+        return np.concatenate([np.linalg.lstsq(basis, amplitude * np.ravel(e), rcond=None)[0]
+                               for e in pulse.unit_envelopes(at)]) / self.max_amplitude
+
+    def terms(self, x: np.ndarray) -> dict:
+        """Value, gradient and parts (gate error, surrogate, penalty) at x."""
+        self.evaluations += 1
+        c = self.max_amplitude * np.reshape(x, (2, self.K))
+        a, b = self.steps @ c[0], self.steps @ c[1]
+        u_a, back_a = propagate_with_adjoint(self.panel.op_a, a, b, self.h)
+        error, w_a = gate_error_adjoint(u_a, self.panel.theta)
+        u_b, back_b = propagate_with_adjoint(self.panel.op_b, a, b, self.h)
+        surrogate = {}
+
+        def weights(p2):
+            surrogate["value"], g = smooth_max(p2, self.power)
+            return self.leakage_weight * g
+
+        p2, w_b = train_adjoint(self.panel, u_b, weights)
+        ga, gb = back_a(w_a)
+        la, lb = back_b(w_b)
+        grad = np.stack([self.steps.T @ (ga + la), self.steps.T @ (gb + lb)])
+        omega = self.samples @ c.T  # (N, 2)
+        excess = np.maximum(0.0, np.sum(omega**2, axis=1) / self.max_amplitude**2 - 1)
+        penalty = PENALTY * float(np.sum(excess**2))
+        grad += (self.samples.T @ (4 * PENALTY * excess[:, None] * omega / self.max_amplitude**2)).T
+        total = error + self.leakage_weight * surrogate["value"] + penalty
+        return {"value": float(np.log(total)), "grad": self.max_amplitude * grad.ravel() / total,
+                "gate_error": error, "surrogate": surrogate["value"], "max_P2b": float(np.max(p2)),
+                "penalty": penalty}
+
+    def __call__(self, x: np.ndarray) -> tuple[float, np.ndarray]:
+        t = self.terms(x)
+        return t["value"], t["grad"]
+
+
+@dataclass(frozen=True)
+class OptimalPulse:
+    """The best start: the pulse, its numbers as played (true max over the panel's phases), and every start's."""
+
+    pulse: SineSeries
+    max_P2b: float
+    phase_of_max_rad: float
+    gate_error: float
+    peak_MHz: float
+    objective: float
+    starts: list
+
+
+def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float | None, log=None) -> OptimalPulse:
+    """Multi-start L-BFGS-B of the objective from ``seeds`` ({name: (Shape, amplitude rad/ns)}, projected onto
+    the basis) and ``settings['random_starts']`` seeded random perturbations of the first seed.
+
+    ``settings``: the config's ``optimal`` section (basis, max_amplitude_MHz, leakage_weight,
+    smooth_max_power, random_starts, max_iterations, seed).
+    """
+    objective = Objective(panel, settings["basis"], settings["max_amplitude_MHz"] / MHZ_PER_RAD_NS,
+                          settings["leakage_weight"], settings["smooth_max_power"], rate_GSps)
+    starts = {name: objective.project(shape, amplitude) for name, (shape, amplitude) in seeds.items()}
+    rng = np.random.default_rng(settings["seed"])
+    first = next(iter(starts.values()))
+    spread = 0.1 * np.tile(1.0 / np.arange(1, settings["basis"] + 1), 2)  # a smooth random perturbation
+    for j in range(settings["random_starts"]):
+        starts[f"random {j + 1}"] = first + spread * rng.standard_normal(first.shape)
+    runs = []
+    for name, x0 in starts.items():
+        res = minimize(objective, x0, jac=True, method="L-BFGS-B",
+                       options={"maxiter": settings["max_iterations"], "ftol": 1e-15, "gtol": 1e-12})
+        pulse = objective.pulse(res.x)
+        q = quality(panel, pulse, 1.0, rate_GSps)
+        runs.append({"start": name, "objective": float(res.fun), "iterations": int(res.nit), "pulse": pulse,
+                     "peak_MHz": peak_MHz(pulse, 1.0, panel.tg_ns, rate_GSps), **q})
+        if log:
+            log(f"start {name}: objective {res.fun:.3f} after {res.nit} iterations; max P2b {q['max_P2b']:.3e}, "
+                f"gate error {q['gate_error']:.3e}, peak {runs[-1]['peak_MHz']:.1f} MHz")
+    best = min(runs, key=lambda r: r["objective"])
+    return OptimalPulse(best["pulse"], best["max_P2b"], best["phase_of_max_rad"], best["gate_error"],
+                        best["peak_MHz"], best["objective"],
+                        [{k: v for k, v in r.items() if k != "pulse"} for r in runs])
