@@ -8,7 +8,7 @@ pulse), on the landscape panel's two operators (Q_a under its carrier: the gate;
 Q_a's carrier: the leakage of the 4-pulse train). ``rate_GSps=None`` takes the continuous
 series on the panel's own steps instead (the sesolve cross-check).
 
-Objective: log(E + w S_q + pen), E the gate error up to a virtual Z
+Objective: log(E + w S_q + pen + 1e-15), E the gate error up to a virtual Z
 (:func:`wahwah.control.gates.gate_errors`), S_q = (mean_phi P2b^q)^(1/q) a smooth surrogate of the max
 over the panel's phases of the train's final P2b (:func:`wahwah.control.landscape.train_leakage`;
 S_q <= max, -> max as q grows; the true max is reported), pen = 10 sum_samples
@@ -33,6 +33,7 @@ from wahwah.physics.propagate import _A1, _A2, embed, held_step_ns, node_times, 
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, zero_order_hold
 
 PENALTY = 10.0  # weight of the amplitude penalty (per sample, in units of (|Omega|^2 / A_max^2 - 1)^2)
+FLOOR = 1e-15  # added to the objective inside its log: the rounding level of a gate error
 
 
 def sine_basis(tg_ns: float, K: int, t_ns) -> np.ndarray:
@@ -228,7 +229,8 @@ class Objective:
         penalty = PENALTY * float(np.sum(excess**2))
         grad += (self.samples.T @ (4 * PENALTY * excess[:, None] * omega / self.max_amplitude**2)).T
         total = error + self.leakage_weight * surrogate["value"] + penalty
-        return {"value": float(np.log(total)), "grad": self.max_amplitude * grad.ravel() / total,
+        total += FLOOR
+        return {"value": float(np.log(max(total, FLOOR))), "grad": self.max_amplitude * grad.ravel() / total,
                 "gate_error": error, "surrogate": surrogate["value"], "max_P2b": float(np.max(p2)),
                 "penalty": penalty}
 
