@@ -1,11 +1,13 @@
 """The `wahwah` console command: help texts, config checks, device summaries and Wah-Wah design."""
 
+import json
 import re
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -111,3 +113,59 @@ def test_design_beats_drag_below_the_speed_limit(tmp_path, capsys):
 def test_design_rejects_a_grid_without_the_drag_column(capsys):
     assert main(["design", PAPER, "--bias-point", "1", "--tg", "16", "--theta", "pi", "--grid", "10"]) == 1
     assert "--grid" in capsys.readouterr().err
+
+
+WAVEFORM_COLUMNS = ["bias_point", "tg_ns", "target", "envelope", "theta", "parameters", "t_ns", "I_MHz", "Q_MHz"]
+
+
+@pytest.mark.parametrize("option, value", [("--basis", "1"), ("--basis", "17"), ("--max-amplitude-MHz", "0"),
+                                           ("--max-amplitude-MHz", "-5"), ("--tg", "16.5")])
+def test_design_optimal_rejects_bad_input_writing_nothing(tmp_path, capsys, option, value):
+    """A basis below 2 or above the pulse's 16 samples, a non-positive bound, a t_g off the clock: one line, exit 1."""
+    args = {"--tg": "16", "--basis": None, "--max-amplitude-MHz": None, option: value}
+    argv = ["design", PAPER, "--bias-point", "1", "--theta", "pi", "--family", "optimal",
+            "--waveform", str(tmp_path / "w.csv")] + [x for k, v in args.items() if v for x in (k, v)]
+    assert main(argv) == 1
+    err = capsys.readouterr().err.strip()
+    assert option in err and "\n" not in err and ("allowed" in err or "must be" in err)
+    assert not any(tmp_path.iterdir())
+
+
+def test_design_optimal_exports_the_played_pulse(tmp_path, capsys):
+    """A reduced optimal design: the waveform columns, envelope 'optimal', and its quoted numbers recomputed from
+    the exported samples, zero-order held at the clock, beat DRAG's."""
+    from wahwah.control.landscape import make_panel
+    from wahwah.control.optimal import quality
+    from wahwah.physics.device import load_device
+    from wahwah.physics.pulses import MHZ_PER_RAD_NS
+
+    fast = tmp_path / "fast.yaml"
+    fast.write_text(yaml.safe_dump({"landscape": {"optimiser_starts": 1, "optimiser_max_evals": 40, "n_phases": 40},
+                                    "optimal": {"random_starts": 0, "max_iterations": 60}}))
+    out = tmp_path / "optimal.csv"
+    assert main(["design", PAPER, "--bias-point", "1", "--tg", "16", "--theta", "pi", "--grid", "9", "--config",
+                 str(fast), "--family", "optimal", "--basis", "6", "--max-amplitude-MHz", "60",
+                 "--waveform", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "as played (zero-order hold at 1 GS/s)" in printed and "optimal" in printed
+    wave = pd.read_csv(out)
+    assert list(wave.columns) == WAVEFORM_COLUMNS and len(wave) == 16
+    assert set(wave.envelope) == {"optimal"} and set(wave.target) == {"qa"} and set(wave.theta) == {"pi"}
+    meta = json.loads((tmp_path / "optimal.csv.json").read_text())["parameters"]
+    samples = wave[["I_MHz", "Q_MHz"]].to_numpy() / MHZ_PER_RAD_NS
+
+    class Played:  # the AWG: sample k held over [k, k + 1) ns
+        tg_ns = 16.0
+
+        def unit_envelopes(self, t):
+            k = np.clip(np.floor(np.asarray(t)).astype(int), 0, 15)
+            return samples[k, 0], samples[k, 1]
+
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())  # = the schema defaults the command used
+    pan = make_panel(load_device(PAPER, 1), 16.0, "pi", cfg["pulses"], cfg["numerics"],
+                     {**cfg["landscape"], "n_phases": 40})
+    q = quality(pan, Played(), 1.0, 1.0)
+    assert q["max_P2b"] == pytest.approx(meta["max_P2b"], rel=1e-6)
+    assert q["gate_error"] == pytest.approx(meta["gate_error"], rel=1e-6)
+    assert meta["peak_MHz"] == pytest.approx(np.max(np.hypot(wave.I_MHz, wave.Q_MHz)), rel=1e-9)
+    assert meta["peak_MHz"] <= 60 * 1.01 and meta["max_P2b"] < 1e-3 and meta["gate_error"] < 1e-3
