@@ -108,3 +108,15 @@ def test_qutip_propagator_agrees_on_p2b_and_gate_error(optimum, played):
     p2 = train_leakage(pan, u["op_b"][None])[0]
     assert abs(p2.max() - ours["max_P2b"]) < 1e-6
     assert abs(gate_errors(u["op_a"], pan.theta) - ours["gate_error"]) < 1e-6
+
+
+def test_amplitude_bound_below_drags_peak_holds():
+    """A bound of 40 MHz, below DRAG's 51.6 MHz peak: the optimum keeps to it (soft: within 0.5 %) and still
+    removes most of DRAG's leakage."""
+    pan = panel()
+    shape, amplitude = drag(pan)
+    assert optimal.peak_MHz(shape, amplitude, 16.0, RATE) > 50.0
+    best = optimal.optimise(pan, {**SETTINGS, "max_amplitude_MHz": 40.0, "max_iterations": 60}, {"DRAG": (shape, amplitude)},
+                            RATE)
+    assert best.peak_MHz <= 40.0 * 1.005
+    assert best.max_P2b < 1e-3 * optimal.quality(pan, shape, amplitude, RATE)["max_P2b"]
