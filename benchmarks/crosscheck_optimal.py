@@ -27,19 +27,9 @@ from wahwah.control.gates import gate_errors, rx, virtual_z
 from wahwah.control.landscape import drag_seed, fast_propagators, make_panel, train_leakage
 from wahwah.physics.device import load_device
 from wahwah.physics.propagate import reference_propagator
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, area_amplitude, zero_order_hold
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, area_amplitude
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-class Held:
-    """A pulse as played: its sample-midpoint value held over each sample."""
-
-    def __init__(self, pulse, rate):
-        self.pulse, self.rate, self.tg_ns = pulse, rate, pulse.tg_ns
-
-    def unit_envelopes(self, t):
-        return self.pulse.unit_envelopes(zero_order_hold(t, self.rate))
 
 
 def main() -> None:
@@ -56,7 +46,7 @@ def main() -> None:
     print(f"optimal (leakage weight {settings['leakage_weight']:g}): max P2b {best.max_P2b:.4e}, gate error "
           f"{best.gate_error:.4e}, peak {best.peak_MHz:.2f} MHz ({time.perf_counter() - start:.1f} s)")
 
-    u = {name: reference_propagator(*(qutip.Qobj(m) for m in (op.h0, op.hx, op.hy)), Held(best.pulse, rate), 1.0)
+    u = {name: reference_propagator(*(qutip.Qobj(m) for m in (op.h0, op.hx, op.hy)), HeldSamples.from_waveform(best.waveform, rate), 1.0)
          for name, op in (("a", pan.op_a), ("b", pan.op_b))}
     p2 = float(train_leakage(pan, u["b"][None])[0].max())
     ge = float(gate_errors(u["a"], pan.theta))

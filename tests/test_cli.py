@@ -137,7 +137,7 @@ def test_design_optimal_exports_the_played_pulse(tmp_path, capsys):
     from wahwah.control.landscape import make_panel
     from wahwah.control.optimal import quality
     from wahwah.physics.device import load_device
-    from wahwah.physics.pulses import MHZ_PER_RAD_NS
+    from wahwah.physics.pulses import HeldSamples
 
     fast = tmp_path / "fast.yaml"
     fast.write_text(yaml.safe_dump({"landscape": {"optimiser_starts": 1, "optimiser_max_evals": 40, "n_phases": 40},
@@ -152,19 +152,10 @@ def test_design_optimal_exports_the_played_pulse(tmp_path, capsys):
     assert list(wave.columns) == WAVEFORM_COLUMNS and len(wave) == 16
     assert set(wave.envelope) == {"optimal"} and set(wave.target) == {"qa"} and set(wave.theta) == {"pi"}
     meta = json.loads((tmp_path / "optimal.csv.json").read_text())["parameters"]
-    samples = wave[["I_MHz", "Q_MHz"]].to_numpy() / MHZ_PER_RAD_NS
-
-    class Played:  # the AWG: sample k held over [k, k + 1) ns
-        tg_ns = 16.0
-
-        def unit_envelopes(self, t):
-            k = np.clip(np.floor(np.asarray(t)).astype(int), 0, 15)
-            return samples[k, 0], samples[k, 1]
-
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())  # = the schema defaults the command used
     pan = make_panel(load_device(PAPER, 1), 16.0, "pi", cfg["pulses"], cfg["numerics"],
                      {**cfg["landscape"], "n_phases": 40})
-    q = quality(pan, Played(), 1.0, 1.0)
+    q = quality(pan, HeldSamples.from_waveform(wave, 1.0), 1.0, 1.0)  # the AWG: sample k held over [k, k + 1) ns
     assert q["max_P2b"] == pytest.approx(meta["max_P2b"], rel=1e-6)
     assert q["gate_error"] == pytest.approx(meta["gate_error"], rel=1e-6)
     assert meta["peak_MHz"] == pytest.approx(np.max(np.hypot(wave.I_MHz, wave.Q_MHz)), rel=1e-9)

@@ -12,7 +12,7 @@ from wahwah.control.gates import gate_errors
 from wahwah.control.landscape import drag_seed, fast_propagators, make_panel, train_leakage
 from wahwah.physics.device import load_device
 from wahwah.physics.propagate import held_step_ns, node_times, reference_propagator
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, area_amplitude, zero_order_hold
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, area_amplitude, sampled_waveform, zero_order_hold
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
@@ -30,16 +30,6 @@ def drag(pan):
     x, beta = drag_seed(pan)
     shape = pan.shape(0.0, 0.0, beta)
     return shape, x * area_amplitude(shape, pan.theta, pan.lambda1)
-
-
-class Held:
-    """A pulse as the AWG plays it: its value at the sample midpoint, held over each sample."""
-
-    def __init__(self, pulse, rate):
-        self.pulse, self.rate, self.tg_ns = pulse, rate, pulse.tg_ns
-
-    def unit_envelopes(self, t):
-        return self.pulse.unit_envelopes(zero_order_hold(t, self.rate))
 
 
 @pytest.mark.parametrize("rate", [RATE, None], ids=["played", "continuous"])
@@ -74,6 +64,11 @@ def test_held_pulse_is_exact_on_aligned_steps():
         wi, wq = (amplitude * e[None] for e in shape.unit_envelopes(zero_order_hold(times, RATE)))
         u.append(fast_propagators(pan.op_b, wi, wq, h))
     assert np.max(np.abs(u[0] - u[1])) < 1e-12
+    t = np.linspace(-1.0, 17.0, 721)
+    held = HeldSamples.from_waveform(sampled_waveform(shape, amplitude, RATE), RATE)
+    inside = (t >= 0) & (t < 16.0)
+    for h_e, s_e in zip(held.unit_envelopes(t), shape.unit_envelopes(zero_order_hold(t, RATE))):
+        assert np.allclose(h_e[inside], amplitude * s_e[inside], rtol=0, atol=1e-12) and not h_e[~inside].any()
     coarse, fine = (optimal.quality(panel(dt_ns=dt), shape, amplitude, RATE) for dt in (0.5, 0.1))
     assert abs(coarse["max_P2b"] - fine["max_P2b"]) < 1e-12 and abs(coarse["gate_error"] - fine["gate_error"]) < 1e-12
 
@@ -97,9 +92,9 @@ def test_optimum_beats_drag_as_played(optimum):
 @pytest.mark.parametrize("played", [True, False], ids=["played", "continuous"])
 def test_qutip_propagator_agrees_on_p2b_and_gate_error(optimum, played):
     """The optimum re-simulated by QuTiP's ODE solver (qutip.propagator, i.e. sesolve per basis state, tight
-    tolerances): P2b and gate error within 1e-6, held (as played) and continuous."""
+    tolerances): P2b and gate error within 1e-6, its samples held (as played) and the continuous series."""
     pan, best = optimum
-    pulse = Held(best.pulse, RATE) if played else best.pulse
+    pulse = HeldSamples.from_waveform(best.waveform, RATE) if played else best.pulse
     ours = optimal.quality(pan, best.pulse, 1.0, RATE if played else None)
     u = {}
     for name in ("op_a", "op_b"):
@@ -115,7 +110,7 @@ def test_amplitude_bound_below_drags_peak_holds():
     removes most of DRAG's leakage."""
     pan = panel()
     shape, amplitude = drag(pan)
-    assert optimal.peak_MHz(shape, amplitude, 16.0, RATE) > 50.0
+    assert optimal.peak_MHz(optimal.played(shape, amplitude, RATE)[0]) > 50.0
     best = optimal.optimise(pan, {**SETTINGS, "max_amplitude_MHz": 40.0, "max_iterations": 60}, {"DRAG": (shape, amplitude)},
                             RATE)
     assert best.peak_MHz <= 40.0 * 1.005

@@ -26,10 +26,10 @@ from wahwah.config.runconfig import table_key, validate_run_config
 from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.control.landscape import grid_axes, landscape, make_panel
 from wahwah.control.optima import optimum_row
-from wahwah.control.optimal import optimise as optimise_optimal, peak_MHz, quality
+from wahwah.control.optimal import optimise as optimise_optimal, peak_MHz, played, quality
 from wahwah.io import write_table
 from wahwah.physics.device import TRANSMONS, Device, resolve
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, sampled_waveform
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, HeldSamples
 from wahwah.report.device_summary import device_summary
 
 DEFAULT_GRID = 21  # A_m x f_m points of `design` (the workflow's Fig. S3 grid is 41 x 41)
@@ -225,21 +225,22 @@ def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray
     start = time.perf_counter()
     best = optimise_optimal(panel, settings, seeds, rate)
     elapsed = time.perf_counter() - start
-    pulses = {**seeds, "optimal": (best.pulse, 1.0)}
-    played = {name: {**quality(panel, p, a, rate), "peak": peak_MHz(p, a, panel.tg_ns, rate)}
-              for name, (p, a) in pulses.items()}
-    smooth = {name: quality(panel, p, a) for name, (p, a) in pulses.items()}
+    waves = {name: played(p, a, rate)[0] for name, (p, a) in seeds.items()}
+    waves["optimal"] = best.waveform
+    numbers = {name: {**quality(panel, HeldSamples.from_waveform(w, rate), 1.0, rate), "peak": peak_MHz(w)}
+               for name, w in waves.items()}  # from the samples, as played
+    smooth = {name: quality(panel, p, a) for name, (p, a) in {**seeds, "optimal": (best.pulse, 1.0)}.items()}
     print(f"  as played (zero-order hold at {rate:g} GS/s) | continuous envelope:")
     print(f"  {'':<9}{'max_phi P2b':>13}{'gate error':>13}{'peak (MHz)':>12} |{'max_phi P2b':>13}{'gate error':>13}")
-    for name in pulses:
-        p, c = played[name], smooth[name]
+    for name in waves:
+        p, c = numbers[name], smooth[name]
         print(f"  {name:<9}{p['max_P2b']:>13.3e}{p['gate_error']:>13.3e}{p['peak']:>12.2f} |"
               f"{c['max_P2b']:>13.3e}{c['gate_error']:>13.3e}")
     starts = ", ".join(f"{r['start']} {r['objective']:.2f}" for r in best.starts)
     print(f"  optimal: {settings['basis']} sine terms per quadrature, bound {settings['max_amplitude_MHz']:g} MHz; "
           f"log objective by start: {starts}; {elapsed:.1f} s")
     if args.waveform:
-        wave = sampled_waveform(best.pulse, 1.0, rate)
+        wave = best.waveform.copy()
         parameters = json.dumps({"basis": "sin(k pi t / t_g), k = 1..K",
                                  "I_MHz": (best.pulse.coefficients[0] * MHZ_PER_RAD_NS).round(9).tolist(),
                                  "Q_MHz": (best.pulse.coefficients[1] * MHZ_PER_RAD_NS).round(9).tolist()})
@@ -247,9 +248,9 @@ def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray
                                     ("envelope", "optimal"), ("theta", keys["theta"]), ("parameters", parameters)]):
             wave.insert(0, key, value)
         write_table(args.waveform, wave, {**keys, "device": args.device, "optimal": settings, "sample_rate_GSps": rate,
-                                          "max_P2b": played["optimal"]["max_P2b"],
-                                          "gate_error": played["optimal"]["gate_error"],
-                                          "peak_MHz": played["optimal"]["peak"], "config": list(args.config or [])})
+                                          "max_P2b": numbers["optimal"]["max_P2b"],
+                                          "gate_error": numbers["optimal"]["gate_error"],
+                                          "peak_MHz": numbers["optimal"]["peak"], "config": list(args.config or [])})
         print(f"  wrote {args.waveform}")
 
 

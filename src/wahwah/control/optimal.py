@@ -21,16 +21,17 @@ accumulated by forward and backward products (GRAPE).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from scipy.optimize import minimize
 
 from wahwah.control.gates import gate_errors
 from wahwah.control.landscape import INITIAL_STATES, Panel, fast_propagators, train_leakage
 from wahwah.physics.model import DrivenTransmon
 from wahwah.physics.propagate import _A1, _A2, embed, held_step_ns, node_times, phase_rotation
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, zero_order_hold
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, sampled_waveform, zero_order_hold
 
 PENALTY = 10.0  # weight of the amplitude penalty (per sample, in units of (|Omega|^2 / A_max^2 - 1)^2)
 FLOOR = 1e-15  # added to the objective inside its log: the rounding level of a gate error
@@ -81,11 +82,15 @@ def quality(panel: Panel, pulse, amplitude: float = 1.0, rate_GSps: float | None
             "gate_error": float(gate_errors(u_a, panel.theta)[0])}
 
 
-def peak_MHz(pulse, amplitude: float, tg_ns: float, rate_GSps: float | None) -> float:
-    """Largest |Omega| / 2pi (MHz): over the samples at ``rate_GSps``, or on a 1 ps grid if None."""
-    t = (np.arange(round(tg_ns * rate_GSps)) + 0.5) / rate_GSps if rate_GSps else np.linspace(0, tg_ns, 1 + round(1e3 * tg_ns))
-    i, q = pulse.unit_envelopes(t)
-    return float(amplitude * np.max(np.hypot(i, q)) * MHZ_PER_RAD_NS)
+def played(pulse, amplitude: float, rate_GSps: float) -> tuple[pd.DataFrame, HeldSamples]:
+    """(samples :func:`wahwah.physics.pulses.sampled_waveform`, the pulse they play) of ``pulse`` with ``amplitude``."""
+    wave = sampled_waveform(pulse, amplitude, rate_GSps)
+    return wave, HeldSamples.from_waveform(wave, rate_GSps)
+
+
+def peak_MHz(wave: pd.DataFrame) -> float:
+    """Largest |Omega| / 2pi (MHz) of a waveform's samples."""
+    return float(np.max(np.hypot(wave["I_MHz"], wave["Q_MHz"])))
 
 
 # Exact gradients.
@@ -182,18 +187,16 @@ class Objective:
     leakage_weight: float
     power: float
     rate_GSps: float | None
-    evaluations: int = 0
-    _nodes: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
-        _, at, self.h = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
-        s = sine_basis(self.panel.tg_ns, self.K, at)  # (K, 2, n)
+        _, self._at, self.h = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
+        s = sine_basis(self.panel.tg_ns, self.K, self._at)  # (K, 2, n)
         # exponent coefficients (2n, K), time order: first (A2, A1) then second (A1, A2) exponential of each step
         self.steps = np.stack([_A2 * s[:, 0] + _A1 * s[:, 1], _A1 * s[:, 0] + _A2 * s[:, 1]], axis=-1)
         self.steps = self.steps.reshape(self.K, -1).T
-        self._nodes = s
+        self._nodes = s.reshape(self.K, -1).T  # (2n, K): the envelope at the nodes
         tg = self.panel.tg_ns
-        t = (np.arange(round(tg * self.rate_GSps)) + 0.5) / self.rate_GSps if self.rate_GSps else at.ravel()
+        t = (np.arange(round(tg * self.rate_GSps)) + 0.5) / self.rate_GSps if self.rate_GSps else self._at.ravel()
         self.samples = sine_basis(tg, self.K, t).T  # (N, K): where the amplitude bound applies
 
     def pulse(self, x: np.ndarray) -> SineSeries:
@@ -201,14 +204,11 @@ class Objective:
 
     def project(self, pulse, amplitude: float = 1.0) -> np.ndarray:
         """x of the least-squares fit of ``pulse`` (a Shape) at the nodes, as played."""
-        _, at, _ = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
-        basis = self._nodes.reshape(self.K, -1).T
-        return np.concatenate([np.linalg.lstsq(basis, amplitude * np.ravel(e), rcond=None)[0]
-                               for e in pulse.unit_envelopes(at)]) / self.max_amplitude
+        return np.concatenate([np.linalg.lstsq(self._nodes, amplitude * np.ravel(e), rcond=None)[0]
+                               for e in pulse.unit_envelopes(self._at)]) / self.max_amplitude
 
     def terms(self, x: np.ndarray) -> dict:
         """Value, gradient and parts (gate error, surrogate, penalty) at x."""
-        self.evaluations += 1
         c = self.max_amplitude * np.reshape(x, (2, self.K))
         a, b = self.steps @ c[0], self.steps @ c[1]
         u_a, back_a = propagate_with_adjoint(self.panel.op_a, a, b, self.h)
@@ -250,14 +250,16 @@ class OptimalPulse:
     peak_MHz: float
     objective: float
     starts: list
+    waveform: pd.DataFrame  # its samples (sampled_waveform columns), from which the numbers are computed
 
 
-def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float | None, log=None) -> OptimalPulse:
+def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=None) -> OptimalPulse:
     """Multi-start L-BFGS-B of the objective from ``seeds`` ({name: (Shape, amplitude rad/ns)}, projected onto
     the basis) and ``settings['random_starts']`` seeded random perturbations of the first seed.
 
     ``settings``: the config's ``optimal`` section (basis, max_amplitude_MHz, leakage_weight,
-    smooth_max_power, random_starts, max_iterations, seed).
+    smooth_max_power, random_starts, max_iterations, seed). Every start's numbers are those of its
+    samples at ``rate_GSps`` as played.
     """
     objective = Objective(panel, settings["basis"], settings["max_amplitude_MHz"] / MHZ_PER_RAD_NS,
                           settings["leakage_weight"], settings["smooth_max_power"], rate_GSps)
@@ -272,13 +274,14 @@ def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float | None,
         res = minimize(objective, x0, jac=True, method="L-BFGS-B",
                        options={"maxiter": settings["max_iterations"], "ftol": 1e-15, "gtol": 1e-12})
         pulse = objective.pulse(res.x)
-        q = quality(panel, pulse, 1.0, rate_GSps)
+        wave, held = played(pulse, 1.0, rate_GSps)
+        q = quality(panel, held, 1.0, rate_GSps)
         runs.append({"start": name, "objective": float(res.fun), "iterations": int(res.nit), "pulse": pulse,
-                     "peak_MHz": peak_MHz(pulse, 1.0, panel.tg_ns, rate_GSps), **q})
+                     "waveform": wave, "peak_MHz": peak_MHz(wave), **q})
         if log:
             log(f"start {name}: objective {res.fun:.3f} after {res.nit} iterations; max P2b {q['max_P2b']:.3e}, "
                 f"gate error {q['gate_error']:.3e}, peak {runs[-1]['peak_MHz']:.1f} MHz")
     best = min(runs, key=lambda r: r["objective"])
     return OptimalPulse(best["pulse"], best["max_P2b"], best["phase_of_max_rad"], best["gate_error"],
                         best["peak_MHz"], best["objective"],
-                        [{k: v for k, v in r.items() if k != "pulse"} for r in runs])
+                        [{k: v for k, v in r.items() if k not in ("pulse", "waveform")} for r in runs], best["waveform"])

@@ -105,3 +105,28 @@ def sampled_waveform(shape: Shape, amplitude: float, rate_GSps: float, phase_rad
     omega_i, omega_q = shape.unit_envelopes(t)
     omega_i, omega_q = rotate(amplitude * omega_i, amplitude * omega_q, phase_rad)
     return pd.DataFrame({"t_ns": t, "I_MHz": omega_i * MHZ_PER_RAD_NS, "Q_MHz": omega_q * MHZ_PER_RAD_NS})
+
+
+@dataclass(frozen=True)
+class HeldSamples:
+    """A waveform as an AWG plays it: sample k (rad/ns) held over [k, k + 1) / rate; behaves as a unit Shape."""
+
+    rate_GSps: float
+    omega_i: np.ndarray
+    omega_q: np.ndarray
+
+    @classmethod
+    def from_waveform(cls, frame: pd.DataFrame, rate_GSps: float) -> "HeldSamples":
+        """The samples of a :func:`sampled_waveform` frame (columns I_MHz, Q_MHz)."""
+        return cls(rate_GSps, frame["I_MHz"].to_numpy() / MHZ_PER_RAD_NS, frame["Q_MHz"].to_numpy() / MHZ_PER_RAD_NS)
+
+    @property
+    def tg_ns(self) -> float:
+        return len(self.omega_i) / self.rate_GSps
+
+    def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(Omega_I, Omega_Q) held at times t (ns); zero outside the samples."""
+        k = np.floor(np.asarray(t, float) * self.rate_GSps).astype(int)
+        inside = (k >= 0) & (k < len(self.omega_i))
+        k = np.clip(k, 0, len(self.omega_i) - 1)
+        return np.where(inside, self.omega_i[k], 0.0), np.where(inside, self.omega_q[k], 0.0)
