@@ -118,16 +118,18 @@ def test_design_rejects_a_grid_without_the_drag_column(capsys):
 WAVEFORM_COLUMNS = ["bias_point", "tg_ns", "target", "envelope", "theta", "parameters", "t_ns", "I_MHz", "Q_MHz"]
 
 
-@pytest.mark.parametrize("option, value", [("--basis", "1"), ("--basis", "17"), ("--max-amplitude-MHz", "0"),
-                                           ("--max-amplitude-MHz", "-5"), ("--tg", "16.5")])
-def test_design_optimal_rejects_bad_input_writing_nothing(tmp_path, capsys, option, value):
-    """A basis below 2 or above the pulse's 16 samples, a non-positive bound, a t_g off the clock: one line, exit 1."""
-    args = {"--tg": "16", "--basis": None, "--max-amplitude-MHz": None, option: value}
-    argv = ["design", PAPER, "--bias-point", "1", "--theta", "pi", "--family", "optimal",
-            "--waveform", str(tmp_path / "w.csv")] + [x for k, v in args.items() if v for x in (k, v)]
+@pytest.mark.parametrize("option, value, named", [
+    ("--basis", "1", "--basis"), ("--basis", "17", "--basis"), ("--max-amplitude-MHz", "0", "--max-amplitude-MHz"),
+    ("--max-amplitude-MHz", "-5", "--max-amplitude-MHz"), ("--tg", "16.5", "--tg"), ("--family", "wahwah", "--waveform")])
+def test_design_optimal_rejects_bad_input_writing_nothing(tmp_path, capsys, option, value, named):
+    """A basis below 2 or above the pulse's 16 samples, a non-positive bound, a t_g off the clock, --waveform
+    without --family optimal: one line naming the option, exit 1, nothing written."""
+    args = {"--tg": "16", "--family": "optimal", "--basis": None, "--max-amplitude-MHz": None, option: value}
+    argv = ["design", PAPER, "--bias-point", "1", "--theta", "pi", "--waveform", str(tmp_path / "w.csv")] + \
+        [x for k, v in args.items() if v for x in (k, v)]
     assert main(argv) == 1
     err = capsys.readouterr().err.strip()
-    assert option in err and "\n" not in err and ("allowed" in err or "must be" in err)
+    assert named in err and "\n" not in err and ("allowed" in err or "must be" in err)
     assert not any(tmp_path.iterdir())
 
 

@@ -137,6 +137,8 @@ def design_settings(args) -> tuple[dict, Device]:
     if abs(k - round(k)) > 1e-9:
         raise ConfigError(f"command line (--grid): key 'landscape.n_Am': {args.grid} points from A_m = {land['Am_min']} to "
                           f"{land['Am_max']} miss A_m = 0 (the DRAG column); allowed: e.g. an odd number on [-1, 1]")
+    if args.waveform and args.family != "optimal":
+        raise ConfigError("command line (--waveform): writes the optimal pulse's samples; allowed with --family optimal")
     if args.family == "optimal":
         rate, K = run["pulses"]["sample_rate_GSps"], run["optimal"]["basis"]
         samples = args.tg * rate
@@ -276,7 +278,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="optimise the Wah-Wah Q_a pulse at one bias point and gate time; compare with DRAG",
         description="Compute the leakage landscape max_phi P2b over (A_m, f_m) with A_theta and beta calibrated "
                     "at every point, refine its deepest valleys by Nelder-Mead (the workflow's landscape and "
-                    "landscape_optimum steps) and print the best Wah-Wah pulse beside DRAG (A_m = 0). Landscape "
+                    "landscape_optimum steps) and print the best Wah-Wah pulse beside DRAG (A_m = 0); --family optimal "
+                    "also optimises a sine-series pulse from both and quotes all three from their samples as the "
+                    "AWG plays them (zero-order hold at pulses.sample_rate_GSps). Landscape "
                     "settings (phases, pulses, buffer, optimiser) are the run-config schema defaults, i.e. those "
                     "of config/config.yaml, unless --config gives others.")
     p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
