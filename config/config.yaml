@@ -223,3 +223,13 @@ inference:                      # calibrate the uncertain couplings on Figs. 2, 
     standard_tb_points: 4       # first t_b of rb.standard per reduced member (the intercept)
     qpt_sequences: 4            # of tomography's Q_a sequences, per reduced member
     qpt_t_idle_us: [0.1, 0.2, 0.3, 0.5, 1.0]
+
+optimal:                        # `wahwah design --family optimal`: sine-series Q_a pulses as played (config/README.md, "Optimal pulses")
+  basis: 12                     # sine terms per quadrature, 2 <= K <= t_g * sample_rate_GSps
+  max_amplitude_MHz: 100.0      # bound on |Omega| / 2pi of the played samples (soft penalty; true peak reported)
+  leakage_weight: 1.0           # weight of the smooth max over phi of P2b beside the gate error
+  smooth_max_power: 16.0        # q of (mean_phi P2b^q)^(1/q), the surrogate of max_phi P2b
+  random_starts: 2              # seeded random starts beside the DRAG and Wah-Wah starts
+  max_iterations: 300           # L-BFGS-B iterations per start
+  seed: 1
+
