@@ -232,4 +232,6 @@ optimal:                        # `wahwah design --family optimal`: sine-series 
   random_starts: 2              # seeded random starts beside the DRAG and Wah-Wah starts
   max_iterations: 300           # L-BFGS-B iterations per start
   seed: 1
+  robust_MHz: 0.0               # robust design (--robust-MHz): worst case over delta +- this (MHz), 0 <= D < |delta|; 0: nominal
+  robust_points: 3              # delta offsets spanning +-robust_MHz of that worst case (>= 3; odd: delta included)
 

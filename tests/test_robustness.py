@@ -8,11 +8,11 @@ from scipy.integrate import solve_ivp
 from wahwah.config.devicefile import load_device_file
 from wahwah.control.landscape import envelopes, leakage, make_panel
 from wahwah.control.speed_map import detuned
-from wahwah.experiments.robustness import (FAMILIES, f12_shift, frame_shifted, gate_error, max_P2b, noisy_max_P2b,
-                                           robustness, slot_envelopes, width)
+from wahwah.experiments.robustness import (FAMILIES, gate_error, max_P2b, noisy_max_P2b, robustness, slot_envelopes,
+                                           width)
 from wahwah.physics.awg import AWG, lsb, node_envelopes, played, quantise, samples, step_response
 from wahwah.physics.device import resolve
-from wahwah.physics.model import driven_transmon
+from wahwah.physics.model import driven_transmon, f12_shift, frame_shifted
 from wahwah.physics.parameters import with_parameters
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, area_amplitude
 

@@ -6,6 +6,7 @@ transitions, MHz for delta, A_theta and f_m; times in ns.
 
     wahwah design DEVICE.yaml --bias-point 1 --tg 16 --theta pi   # best Wah-Wah pulse vs DRAG
     wahwah design ... --family optimal --waveform OUT.csv         # optimal sine-series pulse, as played
+    wahwah design ... --robust-MHz 2                              # also the worst case over delta +- 2 MHz
     wahwah check config/config.yaml [MORE.yaml ...]                # validate as the workflow does
     wahwah device DEVICE.yaml [--bias-point N]                     # frequencies, delta, couplings
 """
@@ -24,9 +25,9 @@ from wahwah.config.configtools import ConfigError, deep_merge, file_setting, loa
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import table_key, validate_run_config
 from wahwah.analysis.inference import check_config as check_inference_config
-from wahwah.control.landscape import grid_axes, landscape, make_panel
-from wahwah.control.optima import optimum_row
-from wahwah.control.optimal import optimise as optimise_optimal, peak_MHz, played, quality
+from wahwah.control.landscape import delta_offsets, grid_axes, landscape, make_panel
+from wahwah.control.optima import optimum_row, robust_optimum
+from wahwah.control.optimal import REPORT_POINTS, optimise as optimise_optimal, peak_MHz, played, quality
 from wahwah.io import write_table
 from wahwah.physics.device import TRANSMONS, Device, resolve
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, HeldSamples
@@ -104,7 +105,7 @@ def cmd_device(args) -> int:
 # Settings the command line sets, for error messages: key path -> option.
 CLI_KEYS = {("bias_points",): "--bias-point", ("gate_times_ns",): "--tg", ("numerics", "levels"): "--levels",
             ("landscape", "n_Am"): "--grid", ("landscape", "n_fm"): "--grid", ("optimal", "basis"): "--basis",
-            ("optimal", "max_amplitude_MHz"): "--max-amplitude-MHz"}
+            ("optimal", "max_amplitude_MHz"): "--max-amplitude-MHz", ("optimal", "robust_MHz"): "--robust-MHz"}
 
 
 def design_settings(args) -> tuple[dict, Device]:
@@ -122,7 +123,7 @@ def design_settings(args) -> tuple[dict, Device]:
     if args.levels is not None:
         cfg["numerics"] = {**cfg["numerics"], "levels": args.levels}
     cfg["landscape"] = {**cfg.get("landscape", {}), "n_Am": args.grid, "n_fm": args.grid}
-    overrides = {"basis": args.basis, "max_amplitude_MHz": args.max_amplitude_MHz}
+    overrides = {"basis": args.basis, "max_amplitude_MHz": args.max_amplitude_MHz, "robust_MHz": args.robust_MHz}
     cfg["optimal"] = {**cfg.get("optimal", {}), **{k: v for k, v in overrides.items() if v is not None}}
 
     def where(parts: list) -> str:
@@ -149,7 +150,13 @@ def design_settings(args) -> tuple[dict, Device]:
             raise ConfigError(f"{where(['optimal', 'basis'])}: key 'optimal.basis': {K} sine terms exceed the "
                               f"{round(samples)} samples of the pulse; allowed: 2 to {round(samples)}")
     raw = load_device_file(args.device, run["device_overrides"], where(["device_overrides"]))
-    return run, resolve(raw, args.bias_point, args.device)
+    device = resolve(raw, args.bias_point, args.device)
+    robust, delta = run["optimal"]["robust_MHz"], abs(device.delta_MHz())
+    if robust >= delta:
+        raise ConfigError(f"{where(['optimal', 'robust_MHz'])}: key 'optimal.robust_MHz': a width of {robust:g} MHz "
+                          f"reaches |delta|/2pi = {delta:.2f} MHz of bias point {args.bias_point} (delta would change "
+                          f"sign); allowed: 0 <= D < {delta:.2f} MHz")
+    return run, device
 
 
 def _fmt(value, spec: str = ".4g") -> str:
@@ -169,12 +176,30 @@ def design_table(row: dict, grid: dict, Am: np.ndarray) -> str:
     if np.isfinite(row["Am_paper"]):
         columns["Table S3"] = [row["Am_paper"], row["fm_MHz_paper"], row["beta_ns_paper"],
                                row["A_theta_MHz_paper"], row["max_P2b_paper"], row["gate_error_paper"]]
-    labels = ["A_m", "f_m (MHz)", "beta (ns)", "A_theta (MHz)", "max_phi P2b", "gate error"]
-    specs = [".4f", ".3f", ".4f", ".3f", ".3e", ".3e"]
-    lines = [f"  {'':<15}" + "".join(f"{name:>13}" for name in columns)]
+    return _columns(columns, ["A_m", "f_m (MHz)", "beta (ns)", "A_theta (MHz)", "max_phi P2b", "gate error"],
+                    [".4f", ".3f", ".4f", ".3f", ".3e", ".3e"])
+
+
+def _columns(columns: dict, labels: list, specs: list) -> str:
+    """A table of one column per pulse (name -> values) and one row per label, values formatted by spec."""
+    lines = [f"  {'':<17}" + "".join(f"{name:>13}" for name in columns)]
     for i, (label, spec) in enumerate(zip(labels, specs)):
-        lines.append(f"  {label:<15}" + "".join(f"{_fmt(col[i], spec):>13}" for col in columns.values()))
+        lines.append(f"  {label:<17}" + "".join(f"{_fmt(col[i], spec):>13}" for col in columns.values()))
     return "\n".join(lines)
+
+
+def robust_table(panel, row: dict, robust: dict, robust_MHz: float) -> str:
+    """The nominal Wah-Wah optimum beside the robust one: parameters, nominal and worst-case max_phi P2b over
+    delta +- robust_MHz (continuous envelopes, :func:`wahwah.control.optimal.quality`), gate error."""
+    pulses = {"Wah-Wah": [row[f"{k}_opt"] for k in ("Am", "fm_MHz", "beta_ns", "A_theta_MHz")],
+              "robust": [robust[k] for k in ("Am", "fm_MHz", "beta_ns", "A_theta_MHz")]}
+    columns = {}
+    for name, (am, fm, beta, a) in pulses.items():
+        q = quality(panel, panel.shape(am, fm, beta), a / MHZ_PER_RAD_NS, None, robust_MHz)
+        columns[name] = [am, fm, beta, a, q["max_P2b"], q["worst_P2b"], q["worst_offset_MHz"], q["gate_error"]]
+    return _columns(columns, ["A_m", "f_m (MHz)", "beta (ns)", "A_theta (MHz)", "max_phi P2b",
+                              f"worst +-{robust_MHz:g} MHz", "  at offset (MHz)", "gate error"],
+                    [".4f", ".3f", ".4f", ".3f", ".3e", ".3e", "+.2f", ".3e"])
 
 
 def cmd_design(args) -> int:
@@ -205,8 +230,18 @@ def cmd_design(args) -> int:
     print(f"  Wah-Wah / DRAG leakage: 1/{ratio:.3g}; gate-error cap {row['gate_error_cap']:.3g}; "
           f"landscape {int(grid['valid'].sum())}/{grid['valid'].size} valid points in {t_grid:.1f} s, "
           f"optimiser ({land['optimiser_starts']} valley start(s){' + Table S3' if paper else ''}) {t_opt:.1f} s")
+    settings, robust = run["optimal"], None
+    if settings["robust_MHz"] > 0:
+        start = time.perf_counter()
+        offsets = delta_offsets(settings["robust_MHz"], settings["robust_points"])
+        robust = robust_optimum(panel, Am, fm, grid, row, land["optimiser_starts"], land["optimiser_max_evals"],
+                                offsets)
+        print(f"  robust Wah-Wah: least worst case over delta {delta:+.1f} +- {settings['robust_MHz']:g} MHz "
+              f"({len(offsets)} offsets; quoted on {REPORT_POINTS}), from the worst-case map's valleys and the "
+              f"Wah-Wah optimum, {time.perf_counter() - start:.1f} s:")
+        print(robust_table(panel, row, robust, settings["robust_MHz"]))
     if args.family == "optimal":
-        design_optimal(args, run, panel, row, grid, Am, keys)
+        design_optimal(args, run, panel, row, grid, Am, keys, robust)
     if args.csv:
         write_table(args.csv, pd.DataFrame([row]),
                     {**keys, "device": args.device, "device_name": device.name, "landscape": land,
@@ -216,33 +251,52 @@ def cmd_design(args) -> int:
     return 0
 
 
-def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray, keys: dict) -> None:
-    """Optimise the sine-series pulse from DRAG and the Wah-Wah optimum; print all three as played (and write
-    the optimal pulse's samples to --waveform)."""
+def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray, keys: dict,
+                   robust: dict | None) -> None:
+    """Optimise the sine-series pulse from DRAG and the Wah-Wah optimum; print all of them as played (and write
+    the optimal pulse's samples to --waveform). With ``robust`` (the robust Wah-Wah point of
+    :func:`wahwah.control.optima.robust_optimum`) also the robust optimal pulse, from the nominal one, the
+    robust Wah-Wah pulse and DRAG; it is the one written."""
     rate, settings = run["pulses"]["sample_rate_GSps"], run["optimal"]
+    width = settings["robust_MHz"]
     zero = int(np.argmin(np.abs(Am)))
     seeds = {"DRAG": (panel.shape(0.0, 0.0, row["beta_ns_drag"]), grid["A_theta_MHz"][zero, 0] / MHZ_PER_RAD_NS),
              "Wah-Wah": (panel.shape(row["Am_opt"], row["fm_MHz_opt"], row["beta_ns_opt"]),
                          row["A_theta_MHz_opt"] / MHZ_PER_RAD_NS)}
     start = time.perf_counter()
-    best = optimise_optimal(panel, settings, seeds, rate)
+    runs = {"optimal": optimise_optimal(panel, {**settings, "robust_MHz": 0.0}, seeds, rate)}
+    pulses = dict(seeds)
+    if robust is not None:
+        pulses["Wah-Wah robust"] = (panel.shape(robust["Am"], robust["fm_MHz"], robust["beta_ns"]),
+                                    robust["A_theta_MHz"] / MHZ_PER_RAD_NS)
+        runs["optimal robust"] = optimise_optimal(panel, settings, {
+            "optimal": (runs["optimal"].pulse, 1.0), "Wah-Wah robust": pulses["Wah-Wah robust"],
+            "DRAG": seeds["DRAG"]}, rate)
     elapsed = time.perf_counter() - start
-    waves = {name: played(p, a, rate)[0] for name, (p, a) in seeds.items()}
-    waves["optimal"] = best.waveform
-    numbers = {name: {**quality(panel, HeldSamples.from_waveform(w, rate), 1.0, rate), "peak": peak_MHz(w)}
+    pulses.update({name: (best.pulse, 1.0) for name, best in runs.items()})
+    waves = {name: played(p, a, rate)[0] for name, (p, a) in pulses.items()}
+    numbers = {name: {**quality(panel, HeldSamples.from_waveform(w, rate), 1.0, rate, width), "peak": peak_MHz(w)}
                for name, w in waves.items()}  # from the samples, as played
-    smooth = {name: quality(panel, p, a) for name, (p, a) in {**seeds, "optimal": (best.pulse, 1.0)}.items()}
+    smooth = {name: quality(panel, p, a) for name, (p, a) in pulses.items()}
+    worst = f"{f'worst +-{width:g}':>13}" if robust is not None else ""
     print(f"  as played (zero-order hold at {rate:g} GS/s) | continuous envelope:")
-    print(f"  {'':<9}{'max_phi P2b':>13}{'gate error':>13}{'peak (MHz)':>12} |{'max_phi P2b':>13}{'gate error':>13}")
+    print(f"  {'':<16}{'max_phi P2b':>13}{'gate error':>13}{'peak (MHz)':>12}{worst} |{'max_phi P2b':>13}"
+          f"{'gate error':>13}")
     for name in waves:
         p, c = numbers[name], smooth[name]
-        print(f"  {name:<9}{p['max_P2b']:>13.3e}{p['gate_error']:>13.3e}{p['peak']:>12.2f} |"
+        worst = f"{p['worst_P2b']:>13.3e}" if robust is not None else ""
+        print(f"  {name:<16}{p['max_P2b']:>13.3e}{p['gate_error']:>13.3e}{p['peak']:>12.2f}{worst} |"
               f"{c['max_P2b']:>13.3e}{c['gate_error']:>13.3e}")
-    starts = ", ".join(f"{r['start']} {r['objective']:.2f}" for r in best.starts)
-    print(f"  optimal: {settings['basis']} sine terms per quadrature, bound {settings['max_amplitude_MHz']:g} MHz; "
-          f"log objective by start: {starts}; {elapsed:.1f} s")
+    for name, best in runs.items():
+        starts = ", ".join(f"{r['start']} {r['objective']:.2f}" for r in best.starts)
+        print(f"  {name}: {settings['basis']} sine terms per quadrature, bound {settings['max_amplitude_MHz']:g} MHz"
+              + (f", worst case over {settings['robust_points']} delta offsets" if name != "optimal" else "")
+              + f"; log objective by start: {starts}")
+    print(f"  optimal pulses: {elapsed:.1f} s")
     if args.waveform:
-        wave = best.waveform.copy()
+        name = next(reversed(runs))
+        best = runs[name]
+        wave = waves[name].copy()
         parameters = json.dumps({"basis": "sin(k pi t / t_g), k = 1..K",
                                  "I_MHz": (best.pulse.coefficients[0] * MHZ_PER_RAD_NS).round(9).tolist(),
                                  "Q_MHz": (best.pulse.coefficients[1] * MHZ_PER_RAD_NS).round(9).tolist()})
@@ -250,9 +304,10 @@ def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray
                                     ("envelope", "optimal"), ("theta", keys["theta"]), ("parameters", parameters)]):
             wave.insert(0, key, value)
         write_table(args.waveform, wave, {**keys, "device": args.device, "optimal": settings, "sample_rate_GSps": rate,
-                                          "max_P2b": numbers["optimal"]["max_P2b"],
-                                          "gate_error": numbers["optimal"]["gate_error"],
-                                          "peak_MHz": numbers["optimal"]["peak"], "config": list(args.config or [])})
+                                          "max_P2b": numbers[name]["max_P2b"],
+                                          "gate_error": numbers[name]["gate_error"],
+                                          "worst_P2b": numbers[name]["worst_P2b"],
+                                          "peak_MHz": numbers[name]["peak"], "config": list(args.config or [])})
         print(f"  wrote {args.waveform}")
 
 
@@ -306,6 +361,11 @@ def build_parser() -> argparse.ArgumentParser:
                         "(default: optimal.basis)")
     p.add_argument("--max-amplitude-MHz", type=float, default=None, metavar="A",
                    help="bound on |Omega|/2pi (MHz) of --family optimal, > 0 (default: optimal.max_amplitude_MHz)")
+    p.add_argument("--robust-MHz", type=float, default=None, metavar="D",
+                   help="also design for the worst case over delta +- D (MHz; Q_b's f12 moved, f01 kept), "
+                        "0 <= D < |delta|: the robust Wah-Wah pulse (and with --family optimal the robust optimal "
+                        "one, which --waveform then writes) beside the nominal optimum, both quoted nominal and "
+                        "worst case (default: optimal.robust_MHz; offsets: optimal.robust_points)")
     p.add_argument("--waveform", metavar="OUT.csv",
                    help="with --family optimal: write its samples (results/waveforms/ columns, envelope "
                         "'optimal') to OUT.csv and its settings and numbers to OUT.csv.json")

@@ -24,7 +24,7 @@ with the middle of the drift's energy range taken out (a global phase, put back)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -33,7 +33,7 @@ from scipy.optimize import minimize
 from wahwah.physics.device import Device
 from wahwah.control.gates import (ANGLE_TOLERANCE, BatchCalibration, calibrate, gate_errors, internal_leakages,
                                   rotation_angles)
-from wahwah.physics.model import DrivenTransmon, driven_transmon
+from wahwah.physics.model import DrivenTransmon, driven_transmon, f12_shift, frame_shifted
 from wahwah.physics.propagate import _A1, _A2, _TAYLOR, embed, node_times, phase_rotation
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, has_area
 
@@ -291,6 +291,36 @@ def leakage(panel: Panel, env: Envelopes, amplitude, beta_ns) -> tuple[np.ndarra
     return p2[np.arange(len(p2)), k], panel.phases[k]
 
 
+# Robust design: the worst case over delta errors, Q_b's f12 moved with its f01 kept (Q_a's gate
+# does not move: the transmons share no coupling).
+
+def delta_offsets(robust_MHz: float, points: int) -> np.ndarray:
+    """Offsets (MHz) of delta of a worst case over delta +- ``robust_MHz``: ``points`` spanning it; [0] for 0."""
+    return np.linspace(-robust_MHz, robust_MHz, points) if robust_MHz > 0 else np.zeros(1)
+
+
+def shifted_panel(panel: Panel, offset_MHz: float) -> Panel:
+    """``panel`` with Q_b's f12 moved by ``offset_MHz``, f01 kept: delta moves by it, Q_a's gate does not."""
+    return replace(panel, op_b=frame_shifted(panel.op_b, f12_shift(panel.op_b.levels, offset_MHz)))
+
+
+def worst_leakage(panel: Panel, env: Envelopes, amplitude, beta_ns, offsets_MHz) -> np.ndarray:
+    """Largest of :func:`leakage`'s max over phi (B,) over the delta offsets ``offsets_MHz``."""
+    return np.max([leakage(shifted_panel(panel, o), env, amplitude, beta_ns)[0] for o in offsets_MHz], axis=0)
+
+
+def worst_map(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, offsets_MHz) -> np.ndarray:
+    """:func:`worst_leakage` (len(Am), len(fm_MHz)) of the calibrated pulses of a :func:`landscape` grid; NaN where
+    it is invalid."""
+    out = np.full(grid["max_P2b"].shape, np.nan)
+    valid = grid["valid"]
+    if valid.any():
+        A, F = np.meshgrid(np.asarray(Am, float), np.asarray(fm_MHz, float), indexing="ij")
+        out[valid] = worst_leakage(panel, envelopes(panel, A[valid], F[valid]),
+                                   grid["A_theta_MHz"][valid] / MHZ_PER_RAD_NS, grid["beta_ns"][valid], offsets_MHz)
+    return out
+
+
 _STENCIL = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0], [1.0, 1.0]])
 
 
@@ -497,7 +527,7 @@ def calibrated_point(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dic
 
 
 def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, starts: int, max_evals: int,
-             extra_starts=(), max_gate_error: float | None = None, log=None) -> list[dict]:
+             extra_starts=(), max_gate_error: float | None = None, offsets_MHz=None, log=None) -> list[dict]:
     """Minimise max_phi P2b over (A_m, f_m) with (A_theta, beta) calibrated at every point.
 
     Nelder-Mead on log10(max_phi P2b), from the ``starts`` deepest grid valleys and from
@@ -505,17 +535,24 @@ def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, start
     point is calibrated from the nearest valid grid point. Invalid points and points with a
     gate error above ``max_gate_error`` (default: the panel's) are rejected. Returns one :func:`point` dict per start
     (with Am, fm_MHz, start_Am, start_fm_MHz and feasible: valid and within the gate-error
-    cap), in the order of the starts.
+    cap), in the order of the starts. ``offsets_MHz`` (delta offsets, MHz): a robust design, minimising instead
+    the worst case over them (:func:`worst_leakage`, the key ``worst_P2b``; valleys of :func:`worst_map`).
     """
     lo, hi = np.array([Am.min(), fm_MHz.min()]), np.array([Am.max(), fm_MHz.max()])
     scale = _spacing(Am, fm_MHz)
     cap = panel.max_gate_error if max_gate_error is None else max_gate_error
+    target = "max_P2b" if offsets_MHz is None else "worst_P2b"
     cache = {}
 
     def at(z) -> dict:
         key = tuple(np.round(z, 12))
         if key not in cache:
-            cache[key] = calibrated_point(panel, Am, fm_MHz, grid, *z)
+            r = calibrated_point(panel, Am, fm_MHz, grid, *z)
+            if offsets_MHz is not None:
+                r["worst_P2b"] = float(worst_leakage(panel, envelopes(panel, [z[0]], [z[1]]),
+                                                     [r["A_theta_MHz"] / MHZ_PER_RAD_NS], [r["beta_ns"]],
+                                                     offsets_MHz)[0]) if r["valid"] else np.nan
+            cache[key] = r
         return cache[key]
 
     def cost(y) -> float:
@@ -523,9 +560,10 @@ def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, start
         if np.any(z < lo) or np.any(z > hi):
             return 10.0
         r = at(z)
-        return float(np.log10(max(r["max_P2b"], 1e-16))) if r["valid"] and r["gate_error"] <= cap else 10.0
+        return float(np.log10(max(r[target], 1e-16))) if r["valid"] and r["gate_error"] <= cap else 10.0
 
-    allowed = np.where(grid["gate_error"] <= cap, grid["max_P2b"], np.nan)
+    values = grid["max_P2b"] if offsets_MHz is None else worst_map(panel, Am, fm_MHz, grid, offsets_MHz)
+    allowed = np.where(grid["gate_error"] <= cap, values, np.nan)
     candidates = [(Am[i], fm_MHz[j]) for i, j in valleys(allowed, starts)] + list(extra_starts)
     results = []
     for z0 in candidates:
@@ -536,7 +574,7 @@ def optimise(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, start
         z = res.x * scale
         if log:
             log(f"start (A_m, f_m) = ({z0[0]:+.3f}, {z0[1]:.2f} MHz) -> ({z[0]:+.4f}, {z[1]:.3f} MHz): "
-                f"log10 max P2b = {res.fun:.3f} ({res.nfev} evaluations)")
+                f"log10 {target} = {res.fun:.3f} ({res.nfev} evaluations)")
         results.append({"Am": float(z[0]), "fm_MHz": float(z[1]), "start_Am": float(z0[0]),
                         "start_fm_MHz": float(z0[1]), "feasible": res.fun < 10.0, **at(z)})
     return results

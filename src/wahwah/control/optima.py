@@ -7,7 +7,8 @@ and beta calibrated), Table S3's Wah-Wah (its A_m, f_m and beta, A_theta calibra
 pulse, the optimiser only accepts gate errors no larger than that of Table S3's pulse
 (so the optimum is at least as good on both counts). ``local`` is the optimum reached
 from Table S3's point under the landscape's own gate-error threshold only, i.e. the
-bottom of the map's valley in which the paper's manual optimum lies.
+bottom of the map's valley in which the paper's manual optimum lies. :func:`robust_optimum` is the
+Wah-Wah pulse of least worst case over delta errors (``wahwah design --robust-MHz``).
 """
 
 from __future__ import annotations
@@ -66,3 +67,17 @@ def optimum_row(panel: Panel, keys: dict, Am: np.ndarray, fm_MHz: np.ndarray, gr
                     "Am_local": cal["Am"], "fm_MHz_local": cal["fm_MHz"], "beta_ns_local": cal["beta_ns"],
                     "max_P2b_local": cal["max_P2b"], "gate_error_local": cal["gate_error"]})
     return row
+
+
+def robust_optimum(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict, row: dict, starts: int,
+                   max_evals: int, offsets_MHz, log=None) -> dict:
+    """The Wah-Wah pulse of least worst case max_phi P2b over the delta offsets ``offsets_MHz`` (MHz).
+
+    :func:`wahwah.control.landscape.optimise` with the offsets, from the ``starts`` deepest valleys of the
+    worst-case map and from the nominal optimum of ``row`` (an :func:`optimum_row`; so its worst case is at
+    most the nominal optimum's), under the row's gate-error cap. A :func:`point` dict with ``worst_P2b``.
+    """
+    nominal = [(row["Am_opt"], row["fm_MHz_opt"])] if np.isfinite(row["Am_opt"]) else []
+    runs = optimise(panel, Am, fm_MHz, grid, starts, max_evals, extra_starts=nominal,
+                    max_gate_error=row["gate_error_cap"], offsets_MHz=offsets_MHz, log=log)
+    return min(runs, key=lambda r: r["worst_P2b"] if r["feasible"] else np.inf)

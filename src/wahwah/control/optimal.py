@@ -13,7 +13,10 @@ Objective: log(E + w S_q + pen + 1e-15), E the gate error up to a virtual Z
 over the panel's phases of the train's final P2b (:func:`wahwah.control.landscape.train_leakage`;
 S_q <= max, -> max as q grows; the true max is reported), pen = 10 sum_samples
 max(0, |Omega|^2 / A_max^2 - 1)^2 a smooth penalty on the played samples above the bound (a
-soft bound: the true peak is reported). Gradients are exact: each Magnus step is two
+soft bound: the true peak is reported). A robust design (``robust_MHz`` D > 0) takes S_q over the phases
+and ``robust_points`` delta offsets spanning [-D, +D] together (Q_b's f12 moved, f01 kept:
+:func:`wahwah.control.landscape.shifted_panel`; Q_a's gate does not move), a smooth max of the worst
+case; its worst case is reported on :data:`REPORT_POINTS` offsets. Gradients are exact: each Magnus step is two
 exponentials exp(-i h G), G = h0 / 2 + a hx + b hy linear in the node amplitudes,
 differentiated through the eigendecomposition of G (Daleckii-Krein divided differences) and
 accumulated by forward and backward products (GRAPE).
@@ -28,13 +31,15 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from wahwah.control.gates import gate_errors
-from wahwah.control.landscape import INITIAL_STATES, Panel, fast_propagators, train_leakage
+from wahwah.control.landscape import (INITIAL_STATES, Panel, delta_offsets, fast_propagators, shifted_panel,
+                                      train_leakage)
 from wahwah.physics.model import DrivenTransmon
 from wahwah.physics.propagate import _A1, _A2, embed, held_step_ns, node_times, phase_rotation
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, sampled_waveform, zero_order_hold
 
 PENALTY = 10.0  # weight of the amplitude penalty (per sample, in units of (|Omega|^2 / A_max^2 - 1)^2)
 FLOOR = 1e-15  # added to the objective inside its log: the rounding level of a gate error
+REPORT_POINTS = 21  # delta offsets spanning [-D, +D] on which a worst case is reported
 
 
 def sine_basis(tg_ns: float, K: int, t_ns) -> np.ndarray:
@@ -70,16 +75,24 @@ def node_grid(tg_ns: float, dt_ns: float, rate_GSps: float | None) -> tuple[np.n
     return times, zero_order_hold(times, rate_GSps), h
 
 
-def quality(panel: Panel, pulse, amplitude: float = 1.0, rate_GSps: float | None = None) -> dict:
+def quality(panel: Panel, pulse, amplitude: float = 1.0, rate_GSps: float | None = None,
+            robust_MHz: float = 0.0) -> dict:
     """max over the panel's phases of the train's P2b, its phase, and the gate error of ``pulse`` (a Shape or
-    :class:`SineSeries`) with ``amplitude`` (rad/ns), as played at ``rate_GSps`` (None: continuous)."""
+    :class:`SineSeries`) with ``amplitude`` (rad/ns), as played at ``rate_GSps`` (None: continuous); and the
+    worst case of that max over delta +- ``robust_MHz`` (:data:`REPORT_POINTS` offsets and 0) with its offset."""
     _, at, h = node_grid(panel.tg_ns, panel.dt_ns, rate_GSps)
     wi, wq = (amplitude * np.asarray(e)[None] for e in pulse.unit_envelopes(at))
-    p2 = train_leakage(panel, fast_propagators(panel.op_b, wi, wq, h))[0]
+
+    def leakage(pan: Panel) -> np.ndarray:
+        return train_leakage(pan, fast_propagators(pan.op_b, wi, wq, h))[0]
+
+    p2 = leakage(panel)
     k = int(np.argmax(p2))
+    offsets = delta_offsets(robust_MHz, REPORT_POINTS) if robust_MHz > 0 else []
+    worst = max([(float(p2[k]), 0.0)] + [(float(leakage(shifted_panel(panel, o)).max()), float(o)) for o in offsets])
     u_a = fast_propagators(panel.op_a, wi, wq, h, qubit_block=True)
     return {"max_P2b": float(p2[k]), "phase_of_max_rad": float(panel.phases[k]),
-            "gate_error": float(gate_errors(u_a, panel.theta)[0])}
+            "gate_error": float(gate_errors(u_a, panel.theta)[0]), "worst_P2b": worst[0], "worst_offset_MHz": worst[1]}
 
 
 def played(pulse, amplitude: float, rate_GSps: float) -> tuple[pd.DataFrame, HeldSamples]:
@@ -142,11 +155,11 @@ def gate_error_adjoint(u: np.ndarray, theta: float) -> tuple[float, np.ndarray]:
     return float(gate_errors(u, theta)), W
 
 
-def train_adjoint(panel: Panel, u: np.ndarray, weights) -> tuple[np.ndarray, np.ndarray]:
-    """(P2b (P,) of the panel's train per phase, W of d(sum_p weights_p P2b_p) = Re Tr(W^dagger dU)).
+def train_adjoint(panel: Panel, u: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """W of d(sum_p weights_p P2b_p) = Re Tr(W^dagger dU), P2b_p the final P2b of the panel's train at phase p.
 
-    ``weights``: a function of P2b (P,) giving the weights (P,). The states of :func:`train_leakage`
-    (up to a diagonal phase), with the adjoint states carried back through the train.
+    The states of :func:`train_leakage` (up to a diagonal phase), with the adjoint states carried back
+    through the train.
     """
     op = panel.op_b
     rotate = phase_rotation(op.levels, -panel.phases)  # (P, d)
@@ -157,14 +170,13 @@ def train_adjoint(panel: Panel, u: np.ndarray, weights) -> tuple[np.ndarray, np.
         inputs.append(x)
         psi = x @ u.T
         x = psi * step
-    p2 = np.abs(psi[:, 2]) ** 2
     lam = np.zeros_like(psi)
-    lam[:, 2] = weights(p2) * psi[:, 2]
+    lam[:, 2] = weights * psi[:, 2]
     W = np.zeros_like(u)
     for k in range(panel.n_pulses - 1, -1, -1):
         W += 2 * lam.T @ inputs[k].conj()
         lam = step.conj() * (lam @ u.conj())
-    return p2, W
+    return W
 
 
 def smooth_max(p: np.ndarray, power: float) -> tuple[float, np.ndarray]:
@@ -179,7 +191,10 @@ def smooth_max(p: np.ndarray, power: float) -> tuple[float, np.ndarray]:
 
 @dataclass
 class Objective:
-    """The objective of :mod:`wahwah.control.optimal` over x = c / A_max (2K,), with its exact gradient."""
+    """The objective of :mod:`wahwah.control.optimal` over x = c / A_max (2K,), with its exact gradient.
+
+    ``offsets_MHz``: the delta offsets (MHz) of the leakage term (one smooth max over them and the phases).
+    """
 
     panel: Panel
     K: int
@@ -187,8 +202,10 @@ class Objective:
     leakage_weight: float
     power: float
     rate_GSps: float | None
+    offsets_MHz: tuple = (0.0,)
 
     def __post_init__(self):
+        self._panels_b = [shifted_panel(self.panel, o) for o in self.offsets_MHz]
         _, self._at, self.h = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
         s = sine_basis(self.panel.tg_ns, self.K, self._at)  # (K, 2, n)
         # exponent coefficients (2n, K), time order: first (A2, A1) then second (A1, A2) exponential of each step
@@ -208,30 +225,27 @@ class Objective:
                                for e in pulse.unit_envelopes(self._at)]) / self.max_amplitude
 
     def terms(self, x: np.ndarray) -> dict:
-        """Value, gradient and parts (gate error, surrogate, penalty) at x."""
+        """Value, gradient and parts (gate error, surrogate, penalty, max_P2b over the offsets and phases) at x."""
         c = self.max_amplitude * np.reshape(x, (2, self.K))
         a, b = self.steps @ c[0], self.steps @ c[1]
         u_a, back_a = propagate_with_adjoint(self.panel.op_a, a, b, self.h)
         error, w_a = gate_error_adjoint(u_a, self.panel.theta)
-        u_b, back_b = propagate_with_adjoint(self.panel.op_b, a, b, self.h)
-        surrogate = {}
-
-        def weights(p2):
-            surrogate["value"], g = smooth_max(p2, self.power)
-            return self.leakage_weight * g
-
-        p2, w_b = train_adjoint(self.panel, u_b, weights)
         ga, gb = back_a(w_a)
-        la, lb = back_b(w_b)
-        grad = np.stack([self.steps.T @ (ga + la), self.steps.T @ (gb + lb)])
+        runs = [(pan, *propagate_with_adjoint(pan.op_b, a, b, self.h)) for pan in self._panels_b]
+        p2 = np.array([train_leakage(pan, u[None])[0] for pan, u, _ in runs])  # (offsets, phases)
+        surrogate, weights = smooth_max(p2.ravel(), self.power)
+        for (pan, u, back_b), w in zip(runs, self.leakage_weight * weights.reshape(p2.shape)):
+            la, lb = back_b(train_adjoint(pan, u, w))
+            ga, gb = ga + la, gb + lb
+        grad = np.stack([self.steps.T @ ga, self.steps.T @ gb])
         omega = self.samples @ c.T  # (N, 2)
         excess = np.maximum(0.0, np.sum(omega**2, axis=1) / self.max_amplitude**2 - 1)
         penalty = PENALTY * float(np.sum(excess**2))
         grad += (self.samples.T @ (4 * PENALTY * excess[:, None] * omega / self.max_amplitude**2)).T
-        total = error + self.leakage_weight * surrogate["value"] + penalty
+        total = error + self.leakage_weight * surrogate + penalty
         total += FLOOR
         return {"value": float(np.log(max(total, FLOOR))), "grad": self.max_amplitude * grad.ravel() / total,
-                "gate_error": error, "surrogate": surrogate["value"], "max_P2b": float(np.max(p2)),
+                "gate_error": error, "surrogate": surrogate, "max_P2b": float(np.max(p2)),
                 "penalty": penalty}
 
     def __call__(self, x: np.ndarray) -> tuple[float, np.ndarray]:
@@ -247,6 +261,7 @@ class OptimalPulse:
     max_P2b: float
     phase_of_max_rad: float
     gate_error: float
+    worst_P2b: float  # over delta +- robust_MHz (:func:`quality`); max_P2b where robust_MHz = 0
     peak_MHz: float
     objective: float
     starts: list
@@ -258,11 +273,12 @@ def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=No
     the basis) and ``settings['random_starts']`` seeded random perturbations of the first seed.
 
     ``settings``: the config's ``optimal`` section (basis, max_amplitude_MHz, leakage_weight,
-    smooth_max_power, random_starts, max_iterations, seed). Every start's numbers are those of its
-    samples at ``rate_GSps`` as played.
+    smooth_max_power, random_starts, max_iterations, seed, robust_MHz, robust_points). Every start's
+    numbers are those of its samples at ``rate_GSps`` as played.
     """
+    offsets = tuple(delta_offsets(settings["robust_MHz"], settings["robust_points"]))
     objective = Objective(panel, settings["basis"], settings["max_amplitude_MHz"] / MHZ_PER_RAD_NS,
-                          settings["leakage_weight"], settings["smooth_max_power"], rate_GSps)
+                          settings["leakage_weight"], settings["smooth_max_power"], rate_GSps, offsets)
     starts = {name: objective.project(shape, amplitude) for name, (shape, amplitude) in seeds.items()}
     rng = np.random.default_rng(settings["seed"])
     first = next(iter(starts.values()))
@@ -275,13 +291,14 @@ def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=No
                        options={"maxiter": settings["max_iterations"], "ftol": 1e-15, "gtol": 1e-12})
         pulse = objective.pulse(res.x)
         wave, held = played(pulse, 1.0, rate_GSps)
-        q = quality(panel, held, 1.0, rate_GSps)
+        q = quality(panel, held, 1.0, rate_GSps, settings["robust_MHz"])
         runs.append({"start": name, "objective": float(res.fun), "iterations": int(res.nit), "pulse": pulse,
                      "waveform": wave, "peak_MHz": peak_MHz(wave), **q})
         if log:
-            log(f"start {name}: objective {res.fun:.3f} after {res.nit} iterations; max P2b {q['max_P2b']:.3e}, "
+            log(f"start {name}: objective {res.fun:.3f} after {res.nit} iterations; max P2b {q['max_P2b']:.3e} "
+                f"(worst {q['worst_P2b']:.3e}), "
                 f"gate error {q['gate_error']:.3e}, peak {runs[-1]['peak_MHz']:.1f} MHz")
     best = min(runs, key=lambda r: r["objective"])
     return OptimalPulse(best["pulse"], best["max_P2b"], best["phase_of_max_rad"], best["gate_error"],
-                        best["peak_MHz"], best["objective"],
+                        best["worst_P2b"], best["peak_MHz"], best["objective"],
                         [{k: v for k, v in r.items() if k not in ("pulse", "waveform")} for r in runs], best["waveform"])

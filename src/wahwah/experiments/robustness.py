@@ -34,9 +34,9 @@ import pandas as pd
 from wahwah.control.gates import gate_errors
 from wahwah.control.landscape import Panel, fast_propagators, make_panel, train_leakage
 from wahwah.physics.awg import AWG, node_envelopes
-from wahwah.physics.device import TWO_PI, Device
+from wahwah.physics.device import Device
 from wahwah.physics.engine import open_system
-from wahwah.physics.model import DrivenTransmon
+from wahwah.physics.model import f12_shift, frame_shifted
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape
 
 ROW_FIELDS = ("family", "theta", "tg_ns", "group", "case", "value", "unit", "max_P2b", "gate_error",
@@ -88,17 +88,6 @@ FAMILIES: dict[str, Family] = {
     "drag": Family("DRAG", "gates", _drag),  # results/gates/bias<b>.csv, A and beta calibrated
     "wahwah": Family("Wah-Wah", "optima", _wahwah),  # results/tables/wahwah_optima.csv, the *_opt columns
 }
-
-
-def frame_shifted(op: DrivenTransmon, shift: np.ndarray) -> DrivenTransmon:
-    """``op`` with level l's frame energy moved by shift[l] (rad/ns)."""
-    return DrivenTransmon(op.h0 + np.diag(np.asarray(shift, float)), op.hx, op.hy)
-
-
-def f12_shift(levels: int, offset_MHz: float) -> np.ndarray:
-    """Level shifts (rad/ns) moving f12 by ``offset_MHz``, f01 kept: l(l-1)/2 times it (an anharmonicity change)."""
-    l = np.arange(levels)
-    return 0.5 * l * (l - 1) * TWO_PI * 1e-3 * offset_MHz
 
 
 def slot_panel(panel: Panel) -> Panel:

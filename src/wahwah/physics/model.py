@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import qutip
 
-from wahwah.physics.device import TRANSMONS, Device
+from wahwah.physics.device import TRANSMONS, TWO_PI, Device
 
 
 @dataclass(frozen=True)
@@ -35,6 +35,18 @@ class DrivenTransmon:
     @property
     def energies(self) -> np.ndarray:
         return np.real(np.diag(self.h0))
+
+
+def frame_shifted(op: DrivenTransmon, shift: np.ndarray) -> DrivenTransmon:
+    """``op`` with level l's frame energy moved by shift[l] (rad/ns)."""
+    return DrivenTransmon(op.h0 + np.diag(np.asarray(shift, float)), op.hx, op.hy)
+
+
+def f12_shift(levels: int, offset_MHz: float) -> np.ndarray:
+    """Level shifts (rad/ns) moving f12 by ``offset_MHz``, f01 kept: l(l-1)/2 times it (an anharmonicity change,
+    the ``delta_offset_MHz`` parameter of :mod:`wahwah.physics.parameters` on Q_b)."""
+    l = np.arange(levels)
+    return 0.5 * l * (l - 1) * TWO_PI * 1e-3 * offset_MHz
 
 
 def ladder_terms(lambdas: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -475,3 +475,5 @@ properties:
       random_starts: {type: integer, minimum: 0, default: 2, description: seeded random starts beside DRAG and Wah-Wah}
       max_iterations: {type: integer, minimum: 1, default: 300, description: L-BFGS-B iterations per start}
       seed: {type: integer, minimum: 0, default: 1, description: seed of the random starts}
+      robust_MHz: {type: number, minimum: 0, default: 0.0, description: "robust design (`wahwah design --robust-MHz`): the Wah-Wah and optimal pulses of least worst case over delta +- this width (MHz; Q_b's f12 moved, f01 kept); 0: nominal only; below |delta| of the bias point"}
+      robust_points: {type: integer, minimum: 3, default: 3, description: "delta offsets spanning [-robust_MHz, +robust_MHz] over which a robust design takes its worst case (>= 3; an odd number includes delta itself)"}
