@@ -234,11 +234,10 @@ def cmd_design(args) -> int:
     if settings["robust_MHz"] > 0:
         start = time.perf_counter()
         offsets = delta_offsets(settings["robust_MHz"], settings["robust_points"])
-        robust = robust_optimum(panel, Am, fm, grid, row, land["optimiser_starts"], land["optimiser_max_evals"],
-                                offsets)
+        robust = robust_optimum(panel, Am, fm, grid, row, 1, land["optimiser_max_evals"], offsets)
         print(f"  robust Wah-Wah: least worst case over delta {delta:+.1f} +- {settings['robust_MHz']:g} MHz "
-              f"({len(offsets)} offsets; quoted on {REPORT_POINTS}), from the worst-case map's valleys and the "
-              f"Wah-Wah optimum, {time.perf_counter() - start:.1f} s:")
+              f"({len(offsets)} offsets; quoted on {REPORT_POINTS}), from the worst-case map's deepest valley and "
+              f"the Wah-Wah optimum, {time.perf_counter() - start:.1f} s:")
         print(robust_table(panel, row, robust, settings["robust_MHz"]))
     if args.family == "optimal":
         design_optimal(args, run, panel, row, grid, Am, keys, robust)
@@ -256,7 +255,7 @@ def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray
     """Optimise the sine-series pulse from DRAG and the Wah-Wah optimum; print all of them as played (and write
     the optimal pulse's samples to --waveform). With ``robust`` (the robust Wah-Wah point of
     :func:`wahwah.control.optima.robust_optimum`) also the robust optimal pulse, from the nominal one, the
-    robust Wah-Wah pulse and DRAG; it is the one written."""
+    robust Wah-Wah pulse and DRAG (no random starts); it is the one written."""
     rate, settings = run["pulses"]["sample_rate_GSps"], run["optimal"]
     width = settings["robust_MHz"]
     zero = int(np.argmin(np.abs(Am)))
@@ -269,7 +268,7 @@ def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray
     if robust is not None:
         pulses["Wah-Wah robust"] = (panel.shape(robust["Am"], robust["fm_MHz"], robust["beta_ns"]),
                                     robust["A_theta_MHz"] / MHZ_PER_RAD_NS)
-        runs["optimal robust"] = optimise_optimal(panel, settings, {
+        runs["optimal robust"] = optimise_optimal(panel, {**settings, "random_starts": 0}, {
             "optimal": (runs["optimal"].pulse, 1.0), "Wah-Wah robust": pulses["Wah-Wah robust"],
             "DRAG": seeds["DRAG"]}, rate)
     elapsed = time.perf_counter() - start
