@@ -167,7 +167,7 @@ speed_map:                      # beyond the paper: shortest t_g meeting the thr
 beyond:                         # beyond the paper: robustness and AWG realism (config/README.md, "Robustness and AWG realism")
   enabled: false                # true: `rule all` builds it too; `snakemake --cores 2 beyond` builds it either way
   bias_point: 1                 # operating points of this bias point, at every gate_times_ns
-  families: [drag, wahwah]      # drag: gates table (calibrated); wahwah: wahwah_optima.csv *_opt (registry: experiments/robustness.py)
+  families: [drag, wahwah, optimal]   # drag: gates table (calibrated); wahwah: wahwah_optima.csv *_opt; optimal: results/waveforms/optimal_bias<b>.csv (registry: experiments/robustness.py)
   thetas: [pi, pi/2]
   delta_error_MHz: 5.0          # Q_b f12 moved by +- this (delta error)
   amplitude_error: 0.02         # A_theta scaled by 1 +- this
@@ -179,6 +179,14 @@ beyond:                         # beyond the paper: robustness and AWG realism (
     bandwidth_MHz: 100.0        # 3 dB bandwidth of the low-pass
     bits: [8, 10, 14]           # DAC resolutions, one case each
     full_scale_MHz: null        # DAC full scale (Omega / 2pi); null: each pulse's largest |I| or |Q| sample
+  bound:                        # the quantum speed limit: shortest t_g of each family vs delta (config/README.md, "Speed-limit map")
+    thresholds: [1.0e-3, 1.0e-4]  # each: max_phi P2b and gate error both <= it
+    delta_MHz: {min: -150.0, max: 150.0, step: 30.0}   # coarser than speed_map's (10 MHz), plus the bias points' deltas
+    tg_ns: {min: 4.0, max: 32.0, step: 1.0}            # whole samples at pulses.sample_rate_GSps
+    thetas: [pi, pi/2]
+    chunks: 2                   # jobs over delta, one core each
+    max_iterations: 40          # L-BFGS-B iterations per start of the optimal search (warm-started)
+    random_starts: 0
 
 model: supplement               # supplement: the paper's model; calibrated: every stage with the inference's posterior mean
                                 # (needs results/inference/calibrated_device.yaml from a default run first; see config/calibrated.yaml)

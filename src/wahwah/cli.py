@@ -6,6 +6,7 @@ transitions, MHz for delta, A_theta and f_m; times in ns.
 
     wahwah design DEVICE.yaml --bias-point 1 --tg 16 --theta pi   # best Wah-Wah pulse vs DRAG
     wahwah design ... --family optimal --waveform OUT.csv         # optimal sine-series pulse, as played
+    wahwah speed-limit DEVICE.yaml --bias-point 1 --threshold 1e-3  # shortest t_g of DRAG, Wah-Wah, optimal
     wahwah check config/config.yaml [MORE.yaml ...]                # validate as the workflow does
     wahwah device DEVICE.yaml [--bias-point N]                     # frequencies, delta, couplings
 """
@@ -13,7 +14,6 @@ transitions, MHz for delta, A_theta and f_m; times in ns.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 
@@ -26,7 +26,8 @@ from wahwah.config.runconfig import table_key, validate_run_config
 from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.control.landscape import grid_axes, landscape, make_panel
 from wahwah.control.optima import optimum_row
-from wahwah.control.optimal import optimise as optimise_optimal, peak_MHz, played, quality
+from wahwah.control.optimal import optimise as optimise_optimal, peak_MHz, played, quality, waveform_table
+from wahwah.control.speed_map import bound, bound_settings, check_bound, check_threshold, probe_settings, pulse_settings
 from wahwah.io import write_table
 from wahwah.physics.device import TRANSMONS, Device, resolve
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, HeldSamples
@@ -107,6 +108,14 @@ CLI_KEYS = {("bias_points",): "--bias-point", ("gate_times_ns",): "--tg", ("nume
             ("optimal", "max_amplitude_MHz"): "--max-amplitude-MHz"}
 
 
+def minimal_config(args, files: list[str]) -> dict:
+    """A run config of the device and one bias point (no Table S3 rows) with the config ``files`` merged on top."""
+    cfg = deep_merge({"pulses": {"table": []}, "calibration": {}, "numerics": {}, "stroboscopic": {}},
+                     _read_merged(files))
+    cfg.update(device=args.device, bias_points=[args.bias_point])
+    return cfg
+
+
 def design_settings(args) -> tuple[dict, Device]:
     """(schema-validated run settings, resolved device) of a `design` call.
 
@@ -116,9 +125,8 @@ def design_settings(args) -> tuple[dict, Device]:
     the schema is checked: the workflow's stage cross-checks do not concern one panel.
     """
     files = list(args.config or [])
-    cfg = deep_merge({"pulses": {"table": []}, "calibration": {}, "numerics": {}, "stroboscopic": {}},
-                     _read_merged(files))
-    cfg.update(device=args.device, bias_points=[args.bias_point], gate_times_ns=[args.tg])
+    cfg = minimal_config(args, files)
+    cfg["gate_times_ns"] = [args.tg]
     if args.levels is not None:
         cfg["numerics"] = {**cfg["numerics"], "levels": args.levels}
     cfg["landscape"] = {**cfg.get("landscape", {}), "n_Am": args.grid, "n_fm": args.grid}
@@ -242,18 +250,53 @@ def design_optimal(args, run: dict, panel, row: dict, grid: dict, Am: np.ndarray
     print(f"  optimal: {settings['basis']} sine terms per quadrature, bound {settings['max_amplitude_MHz']:g} MHz; "
           f"log objective by start: {starts}; {elapsed:.1f} s")
     if args.waveform:
-        wave = best.waveform.copy()
-        parameters = json.dumps({"basis": "sin(k pi t / t_g), k = 1..K",
-                                 "I_MHz": (best.pulse.coefficients[0] * MHZ_PER_RAD_NS).round(9).tolist(),
-                                 "Q_MHz": (best.pulse.coefficients[1] * MHZ_PER_RAD_NS).round(9).tolist()})
-        for key, value in reversed([("bias_point", keys["bias_point"]), ("tg_ns", keys["tg_ns"]), ("target", "qa"),
-                                    ("envelope", "optimal"), ("theta", keys["theta"]), ("parameters", parameters)]):
-            wave.insert(0, key, value)
+        wave = waveform_table(best, keys["bias_point"], keys["tg_ns"], keys["theta"])
         write_table(args.waveform, wave, {**keys, "device": args.device, "optimal": settings, "sample_rate_GSps": rate,
                                           "max_P2b": numbers["optimal"]["max_P2b"],
                                           "gate_error": numbers["optimal"]["gate_error"],
                                           "peak_MHz": numbers["optimal"]["peak"], "config": list(args.config or [])})
         print(f"  wrote {args.waveform}")
+
+
+# --- speed-limit ------------------------------------------------------------------------------
+
+
+def cmd_speed_limit(args) -> int:
+    """Shortest t_g of DRAG, Wah-Wah and the optimal pulse at one bias point's delta (the beyond stage's bound)."""
+    files = list(args.config or [])
+    try:
+        threshold = check_threshold(args.threshold, "command line (--threshold)")
+        cfg = minimal_config(args, files)
+        cfg.setdefault("gate_times_ns", [1.0])  # required by the schema; not used here
+        run = validate(cfg, "config", "<schema defaults>",
+                       locate=lambda parts: file_setting(parts, files, "<schema defaults>"))
+        settings, optimal = bound_settings(run)
+        settings = {**settings, "thresholds": [threshold], "chunks": 1,
+                    "thetas": [args.theta] if args.theta else settings["thetas"]}
+        rate = run["pulses"]["sample_rate_GSps"]
+        check_bound(settings, rate, 1, lambda parts: file_setting(parts, files, "<schema defaults>"))
+        raw = load_device_file(args.device, run["device_overrides"], file_setting(["device_overrides"], files,
+                                                                                    "<schema defaults>"))
+        device = resolve(raw, args.bias_point, args.device)
+    except ConfigError as exc:
+        print(f"invalid configuration: {exc}", file=sys.stderr)
+        return 1
+    delta = device.delta_MHz()
+    tg = settings["tg_ns"]
+    print(f"{device.name}, bias point {args.bias_point}: delta/2pi = {delta:+.1f} MHz, 2pi/|delta| = "
+          f"{speed_limit_ns(delta):.2f} ns; threshold {threshold:g} (max_phi P2b and gate error); t_g {tg['min']:g} to "
+          f"{tg['max']:g} ns in steps of {tg['step']:g} ns")
+    start = time.perf_counter()
+    rows = bound(device, [delta], settings, pulse_settings(run["pulses"]), run["numerics"],
+                 probe_settings(run["landscape"]), optimal, rate)
+    print(f"  {'theta':<6}{'family':<9}{'shortest t_g (ns)':>19}{'max_phi P2b':>13}{'gate error':>13}"
+          f"{'peak (MHz)':>12}")
+    for r in rows:
+        print(f"  {r['theta']:<6}{r['family']:<9}{_fmt(r['tg_min_ns'], 'g'):>19}{_fmt(r['max_P2b'], '.2e'):>13}"
+              f"{_fmt(r['gate_error'], '.2e'):>13}{_fmt(r['peak_MHz'], '.1f'):>12}")
+    print(f"  -: none up to {tg['max']:g} ns. DRAG and Wah-Wah: continuous envelope; optimal: as played (zero-order "
+          f"hold at {rate:g} GS/s, bound {optimal['max_amplitude_MHz']:g} MHz); {time.perf_counter() - start:.1f} s")
+    return 0
 
 
 # --- parser -----------------------------------------------------------------------------------
@@ -310,6 +353,24 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --family optimal: write its samples (results/waveforms/ columns, envelope "
                         "'optimal') to OUT.csv and its settings and numbers to OUT.csv.json")
     p.set_defaults(func=cmd_design)
+
+    p = sub.add_parser(
+        "speed-limit",
+        help="shortest t_g of DRAG, Wah-Wah and optimal control at one bias point's delta",
+        description="For each theta: the shortest gate time of the t_g grid (beyond.bound.tg_ns) at which DRAG "
+                    "(every t_g), the optimised Wah-Wah pulse (speed_map's coarse grid and optimiser, bisected) and "
+                    "the optimal sine-series pulse (as played, bisected below Wah-Wah's) keep max_phi P2b and the "
+                    "gate error <= --threshold at the bias point's delta; the beyond stage's bound for one delta "
+                    "(config/README.md, 'Speed-limit map').")
+    p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
+    p.add_argument("--bias-point", type=int, required=True, metavar="N", help="bias point of the device file")
+    p.add_argument("--threshold", type=float, default=1e-3, metavar="X",
+                   help="max_phi P2b and gate error must both be <= X, 0 < X < 1 (default: %(default)g)")
+    p.add_argument("--theta", choices=list(THETAS), default=None, help="only this angle (default: beyond.bound.thetas)")
+    p.add_argument("--config", action="append", metavar="CONFIG.yaml",
+                   help="run config file(s) whose beyond.bound, speed_map, landscape, optimal, pulses and numerics "
+                        "to use; repeat to deep-merge several (later wins)")
+    p.set_defaults(func=cmd_speed_limit)
 
     p = sub.add_parser(
         "check",

@@ -41,3 +41,15 @@ inference:                      # reduced fit, profile and predictive ensemble
 beyond:                         # robustness and AWG realism: one gate time, seconds (CI exercises the stage)
   enabled: true
   width: {max_MHz: 5.0, step_MHz: 0.5}
+  bound:                        # the bound at one delta, a few t_g, one angle and threshold (seconds)
+    thresholds: [1.0e-3]
+    delta_MHz: {min: 57.0, max: 57.0, step: 30.0}
+    tg_ns: {min: 12.0, max: 16.0, step: 2.0}
+    thetas: [pi]
+    chunks: 1
+    max_iterations: 15
+speed_map:
+  bias_point_deltas: false      # the bound's smoke delta only (the map itself is not built here)
+optimal:                        # the exported optimal pulses (beyond): one cheap start per seed
+  random_starts: 0
+  max_iterations: 40

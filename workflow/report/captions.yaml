@@ -167,12 +167,22 @@ figures:
     shows: leakage and gate error under device errors and AWG playback
     caption: >-
       Robustness of each family's operating point at bias point {rob_bias} (DRAG red, optimised
-      Wah-Wah blue; t_g = {gate_times} ns). (a, b) max_φ P2b after the four-pulse train against an
+      Wah-Wah blue, optimal control green; t_g = {gate_times} ns). (a, b) max_φ P2b after the four-pulse train against an
       error of δ (Q_b's f12 moved), π and π/2 pulses; grey: ±{rob_delta} MHz; dotted: {rob_max_p2b},
       the threshold of the robustness width. (c, d) max_φ P2b and gate error (up to a virtual Z) at
       nominal, δ ± {rob_delta} MHz, A_θ ± {rob_amp_pct} %, averaged over Q_b's quasi-static frequency
       noise, and played by an AWG: zero-order hold at {rob_rate} GS/s, a {rob_bw} MHz {rob_filter}
       low-pass, {rob_bits}-bit DAC and all together; nothing re-calibrated. Optional (beyond.enabled).
+
+  quantum_speed_limit:
+    shows: shortest t_g of DRAG, Wah-Wah and optimal control vs δ, two thresholds
+    caption: >-
+      The quantum speed limit of the Q_a pulse: the shortest gate time of the grid ({qsl_tg_min} to
+      {qsl_tg_max} ns, step {qsl_tg_step} ns) at which max_φ P2b and the gate error are both below each
+      threshold ({qsl_thresholds}; line styles), against δ/2π from {qsl_delta_min} to {qsl_delta_max} MHz
+      (Q_b's f01 swept from bias point {sm_bias}), for DRAG (red), optimised Wah-Wah (blue) and the
+      optimal sine-series pulse played through the AWG's zero-order hold with |Ω|/2π ≤ {qsl_bound} MHz
+      (green); dotted: 2π/|δ|; triangles: none meets up to {qsl_tg_max} ns. Optional (beyond.enabled).
 
   rb_decays:
     shows: fidelity decays behind Fig. 3 and their fits
@@ -272,3 +282,5 @@ tables:  # name -> what the table holds (a few words)
   predictions: "train and held-out numbers, both models beside the paper"
   speed_limit_map: "shortest t_g meeting the thresholds per δ, θ and envelope"
   robustness: "max_φ P2b and gate error per family, t_g, θ under δ, amplitude, Q_b-noise and AWG cases; δ widths"
+  speed_limits: "shortest t_g per δ, θ, family (DRAG, Wah-Wah, optimal) and threshold"
+  optimal_pulses: "optimal Q_a pulses as played: max_φ P2b, gate error, peak from their samples"

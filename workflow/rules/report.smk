@@ -17,7 +17,7 @@ REPORT_CATEGORIES = {"scorecard": "1. Scorecard", "main": "2. Main-text figures"
                      "supplement": "3. Supplementary figures", "beyond": "4. Beyond the paper",
                      "tables": "5. Tables"}
 # Figures beyond the paper, in the order of the stages that make them; others follow by name.
-REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "robustness",
+REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "quantum_speed_limit", "robustness",
                        "rb_decays", "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget", "inference",
                        "predictions", "sensitivity"]
 REPORT_CAPTIONS = yaml.safe_load((REPORT_DIR / "captions.yaml").read_text())
@@ -143,6 +143,12 @@ CAPTION_VALUES = {
     "rob_bw": _num(_cfg("beyond", "awg", "bandwidth_MHz")),
     "rob_filter": str(_cfg("beyond", "awg", "filter")).replace("_", "-"),
     "rob_bits": "/".join(_num(b) for b in _cfg("beyond", "awg", "bits", default=["?"])),
+    "qsl_tg_min": _num(_cfg("beyond", "bound", "tg_ns", "min")), "qsl_tg_max": _num(_cfg("beyond", "bound", "tg_ns", "max")),
+    "qsl_tg_step": _num(_cfg("beyond", "bound", "tg_ns", "step")),
+    "qsl_thresholds": _nums(_cfg("beyond", "bound", "thresholds")),
+    "qsl_delta_min": _num(_cfg("beyond", "bound", "delta_MHz", "min")),
+    "qsl_delta_max": _num(_cfg("beyond", "bound", "delta_MHz", "max")),
+    "qsl_bound": _num(_cfg("optimal", "max_amplitude_MHz")),
     "ro_shots": _num(_cfg("readout", "shots")), "ro_tg": _num(_cfg("readout", "tg_ns")),
     "ro_bias": _num(_cfg("rb", "bias_point")),
     "ro_fraction_pct": (_num(100 * _cfg("readout", "tuneup_fraction"))

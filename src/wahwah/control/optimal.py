@@ -285,3 +285,18 @@ def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=No
     return OptimalPulse(best["pulse"], best["max_P2b"], best["phase_of_max_rad"], best["gate_error"],
                         best["peak_MHz"], best["objective"],
                         [{k: v for k, v in r.items() if k not in ("pulse", "waveform")} for r in runs], best["waveform"])
+
+
+def waveform_table(best: OptimalPulse, bias_point: int, tg_ns: float, theta: str) -> pd.DataFrame:
+    """The samples of ``best`` in the columns of ``results/waveforms/`` (envelope ``optimal``; parameters: the
+    sine coefficients in MHz, JSON)."""
+    import json
+
+    wave = best.waveform.copy()
+    parameters = json.dumps({"basis": "sin(k pi t / t_g), k = 1..K",
+                             "I_MHz": (best.pulse.coefficients[0] * MHZ_PER_RAD_NS).round(9).tolist(),
+                             "Q_MHz": (best.pulse.coefficients[1] * MHZ_PER_RAD_NS).round(9).tolist()})
+    for key, value in reversed([("bias_point", bias_point), ("tg_ns", float(tg_ns)), ("target", "qa"),
+                                ("envelope", "optimal"), ("theta", theta), ("parameters", parameters)]):
+        wave.insert(0, key, value)
+    return wave

@@ -343,3 +343,159 @@ def table(rows: list[dict]) -> list[dict]:
         tg = best[r["theta"], r["delta_MHz"], r["envelope"]]
         out.append({**r, "shortest_tg_ns": tg, "is_shortest": bool(r["tg_ns"] == tg)})
     return sorted(out, key=lambda r: (r["theta"], r["delta_MHz"], r["envelope"], r["tg_ns"]))
+
+
+# The bound: DRAG, Wah-Wah and optimal control at several thresholds (the beyond stage's `bound`).
+
+BOUND_FIELDS = ("delta_MHz", "theta", "family", "threshold", "tg_min_ns", "max_P2b", "gate_error", "peak_MHz",
+                "tg_visited", "speed_limit_ns")
+FAMILY_ORDER = ("drag", "wahwah", "optimal")
+
+
+def check_threshold(value: float, name: str) -> float:
+    """``value`` if 0 < value < 1, else ConfigError naming ``name`` (an option or key)."""
+    if not 0 < value < 1:
+        raise ConfigError(f"{name}: threshold {value:g}; allowed: 0 < threshold < 1")
+    return float(value)
+
+
+def optimal_basis(settings: dict, tg_ns: float, rate_GSps: float) -> dict:
+    """The ``optimal`` settings with ``basis`` clipped to the pulse's samples (t_g x rate)."""
+    return {**settings, "basis": int(min(settings["basis"], round(tg_ns * rate_GSps)))}
+
+
+def _optimal_search(device: Device, delta: float, theta: str, tgs: np.ndarray, seeds_at, lo: int, hi: int,
+                    thresholds: dict, pulses: dict, numerics: dict, probe: dict, optimal: dict, rate_GSps: float):
+    """(index of the shortest t_g at which the optimal pulse meets, or None; visited {k: OptimalPulse}).
+
+    Bisection on [lo, hi] (the Wah-Wah result: its pulse is a start), widened to the end of the grid
+    if it fails at hi; each optimisation starts from ``seeds_at(k)`` and the nearest visited optimum
+    stretched to t_g (warm start).
+    """
+    from wahwah.control.landscape import make_panel
+    from wahwah.control.optimal import SineSeries, optimise
+
+    visited = {}
+    dev = detuned(device, delta)
+
+    def at(k: int) -> bool:
+        if k not in visited:
+            seeds = seeds_at(k)
+            if visited:
+                near = visited[min(visited, key=lambda j: abs(j - k))].pulse
+                K = optimal_basis(optimal, tgs[k], rate_GSps)["basis"]
+                c = np.zeros((2, K))
+                n = min(K, near.coefficients.shape[1])
+                c[:, :n] = near.coefficients[:, :n]
+                seeds = {"warm": (SineSeries(float(tgs[k]), c), 1.0), **seeds}
+            panel = make_panel(dev, tgs[k], theta, pulses, numerics, probe)
+            visited[k] = optimise(panel, optimal_basis(optimal, tgs[k], rate_GSps), seeds, rate_GSps)
+        r = visited[k]
+        return meets(r.max_P2b, r.gate_error, thresholds)
+
+    last = len(tgs) - 1
+    if not at(hi):
+        if hi == last or not at(last):
+            return None, visited
+        lo, hi = hi + 1, last
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if at(mid):
+            hi = mid
+        else:
+            lo = mid + 1
+    return hi, visited
+
+
+def bound(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics: dict, probe: dict, optimal: dict,
+          rate_GSps: float, log=None) -> list[dict]:
+    """Rows (:data:`BOUND_FIELDS`): the shortest t_g (NaN: none on the grid) of DRAG, Wah-Wah and the optimal
+    pulse at each delta, theta and threshold (P2b and gate error both <= it).
+
+    ``settings``: tg_ns, thetas, thresholds, search and landscape (the speed map's Wah-Wah search);
+    ``optimal``: the optimiser's settings (:func:`wahwah.control.optimal.optimise`). DRAG and Wah-Wah
+    as :func:`speed_map` (continuous envelope); the optimal pulse as played at ``rate_GSps``, seeded
+    from DRAG and the best Wah-Wah pulse at that t_g. A stricter threshold's search starts at the
+    looser one's result (whatever meets the stricter meets the looser).
+    """
+    from wahwah.control.landscape import make_panel
+    from wahwah.physics.pulses import sampled_waveform
+
+    deltas = [float(d) for d in np.atleast_1d(deltas_MHz)]
+    tgs = tg_grid(settings)
+    out, floor = [], {}
+    for threshold in sorted(settings["thresholds"], reverse=True):
+        thresholds = {"max_P2b": threshold, "max_gate_error": threshold}
+        rows = speed_map(device, deltas, {**settings, **thresholds}, pulses, numerics, probe, log=log)
+        for theta in settings["thetas"]:
+            for d in deltas:
+                mine = {env: sorted((r for r in rows if r["theta"] == theta and r["delta_MHz"] == d
+                                     and r["envelope"] == env), key=lambda r: r["tg_ns"]) for env in ("drag", "wahwah")}
+                drag_at = {r["tg_ns"]: r for r in mine["drag"]}
+                wah_at = {r["tg_ns"]: r for r in mine["wahwah"]}
+
+                def seeds_at(k):
+                    panel = make_panel(device, tgs[k], theta, pulses, numerics, probe)
+                    pulses_at = {"DRAG": drag_at[tgs[k]], "Wah-Wah": wah_at.get(tgs[k])}
+                    return {name: (panel.shape(r["Am"], r["fm_MHz"], r["beta_ns"]), r["A_theta_MHz"] / MHZ_PER_RAD_NS)
+                            for name, r in pulses_at.items()
+                            if r is not None and np.isfinite([r["A_theta_MHz"], r["beta_ns"]]).all()
+                            and not (name == "Wah-Wah" and r["source"] == "drag")}
+
+                found = {}
+                for env in ("drag", "wahwah"):
+                    met = [r for r in mine[env] if r["meets"]]
+                    r = met[0] if met else None
+                    peak = np.nan
+                    if r is not None:
+                        panel = make_panel(device, r["tg_ns"], theta, pulses, numerics, probe)
+                        wave = sampled_waveform(panel.shape(r["Am"], r["fm_MHz"], r["beta_ns"]),
+                                                r["A_theta_MHz"] / MHZ_PER_RAD_NS, rate_GSps)
+                        peak = float(np.max(np.hypot(wave["I_MHz"], wave["Q_MHz"])))
+                    found[env] = (r["tg_ns"] if r else np.nan, r["max_P2b"] if r else np.nan,
+                                  r["gate_error"] if r else np.nan, peak, len(mine[env]))
+                wah = found["wahwah"][0]
+                hi = int(np.searchsorted(tgs, wah)) if np.isfinite(wah) else len(tgs) - 1
+                lo = min(floor.get((theta, d), 0), hi)
+                k, visited = _optimal_search(device, d, theta, tgs, seeds_at, lo, hi, thresholds, pulses, numerics,
+                                             probe, optimal, rate_GSps)
+                floor[theta, d] = len(tgs) - 1 if k is None else k
+                best = visited[k] if k is not None else None
+                found["optimal"] = (tgs[k] if best else np.nan, best.max_P2b if best else np.nan,
+                                    best.gate_error if best else np.nan, best.peak_MHz if best else np.nan,
+                                    len(visited))
+                for env in FAMILY_ORDER:
+                    out.append(dict(zip(BOUND_FIELDS, (d, theta, env, threshold, *found[env],
+                                                       float(speed_limit_ns(d))))))
+                if log:
+                    log(f"threshold {threshold:g}, theta {theta}, delta {d:+.1f} MHz: shortest t_g "
+                        + ", ".join(f"{env} {found[env][0]:g} ns" for env in FAMILY_ORDER)
+                        + f" (optimal: {len(visited)} t_g optimised)")
+    return sorted(out, key=lambda r: (r["theta"], r["delta_MHz"], -r["threshold"], FAMILY_ORDER.index(r["family"])))
+
+
+def bound_settings(run: dict) -> tuple[dict, dict]:
+    """(settings of :func:`bound`, its optimiser settings) of a validated run config: ``beyond.bound``'s grids,
+    thresholds, thetas and chunks with ``speed_map``'s bias point, search and landscape; ``optimal`` with
+    ``beyond.bound``'s max_iterations and random_starts."""
+    b, sm = run["beyond"]["bound"], run["speed_map"]
+    settings = {**{k: sm[k] for k in ("bias_point", "bias_point_deltas", "search", "landscape")},
+                **{k: b[k] for k in ("thresholds", "delta_MHz", "tg_ns", "thetas", "chunks")}}
+    return settings, {**run["optimal"], "max_iterations": b["max_iterations"], "random_starts": b["random_starts"]}
+
+
+def check_bound(settings: dict, rate_GSps: float, n_deltas: int, where=lambda parts: "<config>") -> None:
+    """Cross-checks of :func:`bound_settings`' settings the schema cannot make (ConfigError naming the key)."""
+    def fail(parts, message):
+        raise ConfigError(f"{where(parts)}: key '{key_path(parts)}': {message}")
+
+    for name in ("delta_MHz", "tg_ns"):
+        if settings[name]["max"] < settings[name]["min"]:
+            fail(["beyond", "bound", name, "max"], f"must not be below {name}.min = {settings[name]['min']}")
+    samples = tg_grid(settings) * rate_GSps
+    if np.any(np.abs(samples - np.round(samples)) > 1e-9):
+        fail(["beyond", "bound", "tg_ns"], f"every t_g must be a whole number of samples at pulses.sample_rate_GSps "
+             f"= {rate_GSps:g}; allowed: min and step multiples of {1 / rate_GSps:g} ns")
+    if settings["chunks"] > n_deltas:
+        fail(["beyond", "bound", "chunks"], f"{settings['chunks']} chunks for {n_deltas} delta values; allowed: at "
+             "most one chunk per delta")

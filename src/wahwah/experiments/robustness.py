@@ -37,7 +37,7 @@ from wahwah.physics.awg import AWG, node_envelopes
 from wahwah.physics.device import TWO_PI, Device
 from wahwah.physics.engine import open_system
 from wahwah.physics.model import DrivenTransmon
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, Shape
 
 ROW_FIELDS = ("family", "theta", "tg_ns", "group", "case", "value", "unit", "max_P2b", "gate_error",
               "delta_low_MHz", "delta_high_MHz")
@@ -70,12 +70,22 @@ def _wahwah(table: pd.DataFrame, bias: int, tg_ns: float, theta: str, pulses: di
             float(r["A_theta_MHz_opt"]) / MHZ_PER_RAD_NS)
 
 
+def _optimal(table: pd.DataFrame, bias: int, tg_ns: float, theta: str, pulses: dict) -> tuple[HeldSamples, float]:
+    """The exported samples (I_MHz, Q_MHz of one pulse, in time order) held at ``pulses.sample_rate_GSps``."""
+    mask = ((table["bias_point"] == bias) & np.isclose(table["tg_ns"], tg_ns) & (table["theta"] == theta)
+            & (table["envelope"] == "optimal")).to_numpy()
+    if not mask.any():
+        raise ValueError(f"optimal waveforms: no samples of bias point {bias}, t_g = {tg_ns:g} ns, {theta}")
+    return HeldSamples.from_waveform(table[mask].sort_values("t_ns"), pulses["sample_rate_GSps"]), 1.0
+
+
 @dataclass(frozen=True)
 class Family:
     """A pulse family: its label, the input table it reads, and its operating point from that table.
 
     ``pulse(table, bias_point, tg_ns, theta, pulses)`` returns (Shape, A_theta in rad/ns);
-    ``pulses`` is the config's ``pulses`` section.
+    ``pulses`` is the config's ``pulses`` section; the Shape may be any pulse with ``tg_ns`` and
+    ``unit_envelopes`` (the optimal family's :class:`~wahwah.physics.pulses.HeldSamples`, amplitude 1).
     """
 
     label: str
@@ -87,7 +97,13 @@ class Family:
 FAMILIES: dict[str, Family] = {
     "drag": Family("DRAG", "gates", _drag),  # results/gates/bias<b>.csv, A and beta calibrated
     "wahwah": Family("Wah-Wah", "optima", _wahwah),  # results/tables/wahwah_optima.csv, the *_opt columns
+    "optimal": Family("optimal", "optimal_waveforms", _optimal),  # results/waveforms/optimal_bias<b>.csv, as played
 }
+
+
+def defined(shape, amplitude: float) -> bool:
+    """Whether a family's operating point is defined (no NaN in its table): its envelope is finite."""
+    return bool(np.all(np.isfinite(amplitude * np.asarray(shape.unit_envelopes(np.linspace(0, shape.tg_ns, 9))))))
 
 
 def frame_shifted(op: DrivenTransmon, shift: np.ndarray) -> DrivenTransmon:
@@ -204,7 +220,7 @@ def robustness(device: Device, tables: dict[str, pd.DataFrame], settings: dict, 
             for theta in settings["thetas"]:
                 panel = make_panel(device, float(tg), theta, pulses, numerics, probe)
                 shape, amp = family.pulse(tables[family.table], settings["bias_point"], float(tg), theta, pulses)
-                if not np.all(np.isfinite([amp, shape.Am, shape.fm_MHz, shape.beta_ns])):
+                if not defined(shape, amp):
                     if log:
                         log(f"{family.label} t_g = {tg:g} ns {theta}: no operating point (NaN in its table), skipped")
                     continue
@@ -237,3 +253,36 @@ def robustness(device: Device, tables: dict[str, pd.DataFrame], settings: dict, 
                         f"{done[0]['gate_error']:.3g}, width [{low:+.2f}, {high:+.2f}] MHz, ZOH P2b "
                         f"{next(r['max_P2b'] for r in done if r['case'] == 'zoh'):.3g}")
     return pd.DataFrame(rows, columns=ROW_FIELDS), pd.DataFrame(scans, columns=SCAN_FIELDS)
+
+
+OPTIMAL_FIELDS = ("bias_point", "tg_ns", "theta", "max_P2b", "phase_of_max_rad", "gate_error", "peak_MHz",
+                  "objective", "basis", "max_amplitude_MHz", "sample_rate_GSps", "parameters")
+
+
+def optimal_pulses(device: Device, tables: dict[str, pd.DataFrame], bias_point: int, gate_times_ns, thetas,
+                   optimal: dict, pulses: dict, numerics: dict, probe: dict, log=None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(rows of :data:`OPTIMAL_FIELDS`, their samples in the ``results/waveforms/`` columns) of the optimal pulse
+    at each t_g and theta, seeded from the DRAG and Wah-Wah operating points (``tables`` by name, as
+    :data:`FAMILIES` reads them); every number is computed from the exported samples as played."""
+    from wahwah.control.optimal import optimise, peak_MHz, quality, waveform_table
+
+    rate = pulses["sample_rate_GSps"]
+    rows, waves = [], []
+    for tg in gate_times_ns:
+        for theta in thetas:
+            panel = make_panel(device, float(tg), theta, pulses, numerics, probe)
+            seeds = {FAMILIES[f].label: FAMILIES[f].pulse(tables[FAMILIES[f].table], bias_point, float(tg), theta, pulses)
+                     for f in ("drag", "wahwah")}
+            seeds = {k: v for k, v in seeds.items() if defined(*v)}
+            best = optimise(panel, optimal, seeds, rate)
+            wave = waveform_table(best, bias_point, float(tg), theta)
+            q = quality(panel, HeldSamples.from_waveform(wave, rate), 1.0, rate)
+            rows.append({"bias_point": bias_point, "tg_ns": float(tg), "theta": theta, **q, "peak_MHz": peak_MHz(wave),
+                         "objective": best.objective, "basis": optimal["basis"],
+                         "max_amplitude_MHz": optimal["max_amplitude_MHz"], "sample_rate_GSps": rate,
+                         "parameters": wave["parameters"].iloc[0]})
+            waves.append(wave)
+            if log:
+                log(f"optimal t_g = {tg:g} ns {theta}: max P2b {q['max_P2b']:.3g}, gate error {q['gate_error']:.3g}, "
+                    f"peak {rows[-1]['peak_MHz']:.1f} MHz (starts: {', '.join(seeds)})")
+    return pd.DataFrame(rows, columns=OPTIMAL_FIELDS), pd.concat(waves, ignore_index=True)

@@ -351,8 +351,8 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [drag, wahwah]}
-        default: [drag, wahwah]
+        items: {type: string, enum: [drag, wahwah, optimal]}
+        default: [drag, wahwah, optimal]
       thetas:
         type: array
         minItems: 1
@@ -387,6 +387,48 @@ properties:
             default: [8, 10, 14]
             description: DAC resolutions, each a case (the smallest also in the combined case)
           full_scale_MHz: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null, description: "DAC full scale (Omega / 2pi); null: the largest |I| or |Q| sample of each pulse"}
+      bound:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          the quantum speed limit: shortest t_g of DRAG, Wah-Wah and optimal control at each threshold, against
+          delta (speed_map's bias point, search and landscape; config/README.md, "Speed-limit map")
+        properties:
+          thresholds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+            default: [1.0e-3, 1.0e-4]
+            description: each one both max_phi P2b and gate error
+          delta_MHz:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: delta / 2pi grid (plus every bias point's delta if speed_map.bias_point_deltas)
+            properties:
+              min: {type: number, default: -150.0}
+              max: {type: number, default: 150.0}
+              step: {$ref: "#/$defs/positive", default: 30.0}
+          tg_ns:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: gate times min, min + step, ... <= max; whole samples at pulses.sample_rate_GSps
+            properties:
+              min: {$ref: "#/$defs/positive", default: 4.0}
+              max: {$ref: "#/$defs/positive", default: 32.0}
+              step: {$ref: "#/$defs/positive", default: 1.0}
+          thetas:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {$ref: "#/$defs/theta"}
+            default: [pi, pi/2]
+          chunks: {type: integer, minimum: 1, default: 2, description: jobs over delta}
+          max_iterations: {type: integer, minimum: 1, default: 40, description: L-BFGS-B iterations per start of the optimal search (overrides optimal.max_iterations)}
+          random_starts: {type: integer, minimum: 0, default: 0, description: random starts of the optimal search (overrides optimal.random_starts)}
   model:
     type: string
     enum: [supplement, calibrated]
