@@ -222,14 +222,15 @@ def wahwah_point(column: _Column, panel: Panel, drag: dict, thresholds: dict, st
 
 
 def speed_map(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics: dict, probe: dict,
-              wahwah: bool = True, log=None) -> list[dict]:
+              wahwah: bool = True, log=None, columns: dict | None = None) -> list[dict]:
     """Rows (:data:`ROW_FIELDS`) of the map for ``deltas_MHz`` at every theta of ``settings``.
 
     ``settings``: the config's ``speed_map`` section (tg_ns, thetas, max_P2b,
     max_gate_error, search, landscape); ``probe``: the ``landscape`` section (phases,
     pulses, buffer, calibration; its max_gate_error only marks grid points invalid).
     DRAG rows at every t_g; Wah-Wah rows (unless ``wahwah`` is false) at the t_g the
-    search visited.
+    search visited. ``columns``: a dict that keeps the calibrations ({theta: {k: column}}) for
+    another call on the same t_g grid (they depend on neither delta nor the thresholds).
     """
     deltas = [float(d) for d in np.atleast_1d(deltas_MHz)]
     tgs = tg_grid(settings)
@@ -238,14 +239,15 @@ def speed_map(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics
     starts, evals = grid_settings["optimiser_starts"], grid_settings["optimiser_max_evals"]
     devices = [detuned(device, d) for d in deltas]
     rows = []
+    columns = {} if columns is None else columns
     for theta in settings["thetas"]:
-        columns: dict[int, _Column] = {}
+        calibrated: dict[int, _Column] = columns.setdefault(theta, {})
         panels: dict[tuple[int, int], Panel] = {}
 
         def column(k: int) -> _Column:
-            if k not in columns:
-                columns[k] = _Column(device, tgs[k], theta, pulses, numerics, probe, grid_settings)
-            return columns[k]
+            if k not in calibrated:
+                calibrated[k] = _Column(device, tgs[k], theta, pulses, numerics, probe, grid_settings)
+            return calibrated[k]
 
         def panel(i: int, k: int) -> Panel:
             if (i, k) not in panels:
@@ -423,10 +425,10 @@ def bound(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics: di
 
     deltas = [float(d) for d in np.atleast_1d(deltas_MHz)]
     tgs = tg_grid(settings)
-    out, floor = [], {}
+    out, floor, columns = [], {}, {}
     for threshold in sorted(settings["thresholds"], reverse=True):
         thresholds = {"max_P2b": threshold, "max_gate_error": threshold}
-        rows = speed_map(device, deltas, {**settings, **thresholds}, pulses, numerics, probe, log=log)
+        rows = speed_map(device, deltas, {**settings, **thresholds}, pulses, numerics, probe, log=log, columns=columns)
         for theta in settings["thetas"]:
             for d in deltas:
                 mine = {env: sorted((r for r in rows if r["theta"] == theta and r["delta_MHz"] == d
@@ -461,7 +463,7 @@ def bound(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics: di
                                              probe, optimal, rate_GSps)
                 floor[theta, d] = len(tgs) - 1 if k is None else k
                 best = visited[k] if k is not None else None
-                found["optimal"] = (tgs[k] if best else np.nan, best.max_P2b if best else np.nan,
+                found["optimal"] = (float(tgs[k]) if best else np.nan, best.max_P2b if best else np.nan,
                                     best.gate_error if best else np.nan, best.peak_MHz if best else np.nan,
                                     len(visited))
                 for env in FAMILY_ORDER:
