@@ -35,7 +35,8 @@ def at_root(monkeypatch):
     monkeypatch.chdir(ROOT)
 
 
-@pytest.mark.parametrize("command", [[], ["design"], ["check"], ["device"]], ids=["wahwah", "design", "check", "device"])
+@pytest.mark.parametrize("command", [[], ["design"], ["check"], ["device"], ["speed-limit"]],
+                         ids=["wahwah", "design", "check", "device", "speed-limit"])
 def test_help_of_every_subcommand(command, capsys):
     with pytest.raises(SystemExit) as exc:
         main([*command, "--help"])

@@ -309,6 +309,11 @@ def _grid_size(text: str) -> int:
     return n
 
 
+def _device_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
+    p.add_argument("--bias-point", type=int, required=True, metavar="N", help="bias point of the device file")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="wahwah",
@@ -326,8 +331,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "AWG plays them (zero-order hold at pulses.sample_rate_GSps). Landscape "
                     "settings (phases, pulses, buffer, optimiser) are the run-config schema defaults, i.e. those "
                     "of config/config.yaml, unless --config gives others.")
-    p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
-    p.add_argument("--bias-point", type=int, required=True, metavar="N", help="bias point of the device file")
+    _device_arguments(p)
     p.add_argument("--tg", type=float, required=True, metavar="NS", help="gate time t_g (ns)")
     p.add_argument("--theta", choices=list(THETAS), required=True, help="rotation angle of the Q_a pulse")
     p.add_argument("--levels", type=int, default=None, metavar="D",
@@ -362,8 +366,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "the optimal sine-series pulse (as played, bisected below Wah-Wah's) keep max_phi P2b and the "
                     "gate error <= --threshold at the bias point's delta; the beyond stage's bound for one delta "
                     "(config/README.md, 'Speed-limit map').")
-    p.add_argument("device", metavar="DEVICE.yaml", help="device file (config/devices/*.yaml)")
-    p.add_argument("--bias-point", type=int, required=True, metavar="N", help="bias point of the device file")
+    _device_arguments(p)
     p.add_argument("--threshold", type=float, default=1e-3, metavar="X",
                    help="max_phi P2b and gate error must both be <= X, 0 < X < 1 (default: %(default)g)")
     p.add_argument("--theta", choices=list(THETAS), default=None, help="only this angle (default: beyond.bound.thetas)")

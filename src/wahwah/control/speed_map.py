@@ -221,6 +221,17 @@ def wahwah_point(column: _Column, panel: Panel, drag: dict, thresholds: dict, st
     return best
 
 
+def first_meeting(at, lo: int, hi: int) -> int:
+    """The first k in [lo, hi] with ``at(k)`` by bisection, given ``at(hi)``; assumes ``at`` is monotone in k."""
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if at(mid):
+            hi = mid
+        else:
+            lo = mid + 1
+    return hi
+
+
 def speed_map(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics: dict, probe: dict,
               wahwah: bool = True, log=None, columns: dict | None = None) -> list[dict]:
     """Rows (:data:`ROW_FIELDS`) of the map for ``deltas_MHz`` at every theta of ``settings``.
@@ -277,15 +288,8 @@ def speed_map(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics
                 for k in range(last + 1):
                     if at(k):
                         break
-            else:  # bisect for the first k that meets on [0, last], assuming "meets" is monotone in t_g
-                lo, hi = 0, last
-                if at(hi):
-                    while lo < hi:
-                        mid = (lo + hi) // 2
-                        if at(mid):
-                            hi = mid
-                        else:
-                            lo = mid + 1
+            elif at(last):  # bisect for the first k that meets on [0, last], assuming "meets" is monotone in t_g
+                first_meeting(at, 0, last)
             rows += [visited[k] for k in sorted(visited)]
             if log:
                 found = [tgs[k] for k in sorted(visited) if visited[k]["meets"]]
@@ -400,13 +404,7 @@ def _optimal_search(device: Device, delta: float, theta: str, tgs: np.ndarray, s
         if hi == last or not at(last):
             return None, visited
         lo, hi = hi + 1, last
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if at(mid):
-            hi = mid
-        else:
-            lo = mid + 1
-    return hi, visited
+    return first_meeting(at, lo, hi), visited
 
 
 def bound(device: Device, deltas_MHz, settings: dict, pulses: dict, numerics: dict, probe: dict, optimal: dict,
