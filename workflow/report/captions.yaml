@@ -181,8 +181,8 @@ figures:
       {qsl_tg_max} ns, step {qsl_tg_step} ns) at which max_φ P2b and the gate error are both below each
       threshold ({qsl_thresholds}; line styles), against δ/2π from {qsl_delta_min} to {qsl_delta_max} MHz
       (Q_b's f01 swept from bias point {sm_bias}), for DRAG (red), optimised Wah-Wah (blue) and the
-      optimal sine-series pulse played through the AWG's zero-order hold with |Ω|/2π ≤ {qsl_bound} MHz
-      (green); dotted: 2π/|δ|; triangles: none meets up to {qsl_tg_max} ns. Optional (beyond.enabled).
+      optimal sine-series pulse played through the AWG's zero-order hold with a peak Ω/2π ≤ {qsl_bound} MHz
+      (green); dotted: 2π/δ; triangles: none meets up to {qsl_tg_max} ns. Optional (beyond.enabled).
 
   rb_decays:
     shows: fidelity decays behind Fig. 3 and their fits
