@@ -260,25 +260,29 @@ OPTIMAL_FIELDS = ("bias_point", "tg_ns", "theta", "max_P2b", "phase_of_max_rad",
 
 
 def optimal_pulses(device: Device, tables: dict[str, pd.DataFrame], bias_point: int, gate_times_ns, thetas,
-                   optimal: dict, pulses: dict, numerics: dict, probe: dict, log=None) -> tuple[pd.DataFrame, pd.DataFrame]:
+                   optimal: dict, pulses: dict, numerics: dict, probe: dict,
+                   log=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """(rows of :data:`OPTIMAL_FIELDS`, their samples in the ``results/waveforms/`` columns) of the optimal pulse
     at each t_g and theta, seeded from the DRAG and Wah-Wah operating points (``tables`` by name, as
-    :data:`FAMILIES` reads them); every number is computed from the exported samples as played."""
+    :data:`FAMILIES` reads them); every number is computed from the exported samples as played. The basis is
+    clipped to the pulse's samples (:func:`wahwah.control.speed_map.optimal_basis`)."""
     from wahwah.control.optimal import optimise, peak_MHz, quality, waveform_table
+    from wahwah.control.speed_map import optimal_basis
 
     rate = pulses["sample_rate_GSps"]
     rows, waves = [], []
     for tg in gate_times_ns:
         for theta in thetas:
             panel = make_panel(device, float(tg), theta, pulses, numerics, probe)
-            seeds = {FAMILIES[f].label: FAMILIES[f].pulse(tables[FAMILIES[f].table], bias_point, float(tg), theta, pulses)
-                     for f in ("drag", "wahwah")}
+            seeds = {FAMILIES[f].label: FAMILIES[f].pulse(tables[FAMILIES[f].table], bias_point, float(tg), theta,
+                                                          pulses) for f in ("drag", "wahwah")}
             seeds = {k: v for k, v in seeds.items() if defined(*v)}
-            best = optimise(panel, optimal, seeds, rate)
+            settings = optimal_basis(optimal, float(tg), rate)
+            best = optimise(panel, settings, seeds, rate)
             wave = waveform_table(best, bias_point, float(tg), theta)
             q = quality(panel, HeldSamples.from_waveform(wave, rate), 1.0, rate)
             rows.append({"bias_point": bias_point, "tg_ns": float(tg), "theta": theta, **q, "peak_MHz": peak_MHz(wave),
-                         "objective": best.objective, "basis": optimal["basis"],
+                         "objective": best.objective, "basis": settings["basis"],
                          "max_amplitude_MHz": optimal["max_amplitude_MHz"], "sample_rate_GSps": rate,
                          "parameters": wave["parameters"].iloc[0]})
             waves.append(wave)
