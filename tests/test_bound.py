@@ -132,3 +132,25 @@ def test_figure_frame_keeps_every_row():
     assert len(frame) == len(rows) and frame.tg_min_ns.isna().sum() == 8
     fig = plot_quantum_speed_limit(frame, 32.0)
     assert len(fig.axes) == 2
+
+
+def test_beyond_target_builds_the_bound_and_refuses_a_bad_threshold(tmp_path):
+    import subprocess
+    import sys
+
+    from test_workflow import copy_workflow
+
+    work = copy_workflow(tmp_path)
+
+    def dry(*args):
+        return subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", *args], cwd=work,
+                              capture_output=True, text=True, timeout=300)
+
+    out = dry("beyond")
+    assert out.returncode == 0, out.stderr[-2000:]
+    for rule in ("bound_chunk", "bound_table", "fig_quantum_speed_limit", "optimal_pulses", "robustness"):
+        assert f"rule {rule}:" in out.stdout, rule
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"beyond": {"bound": {"thresholds": [1e-3, 1.5]}}}))
+    out = dry("beyond", "--configfile", str(bad))
+    assert out.returncode != 0 and "beyond.bound.thresholds" in out.stdout + out.stderr
