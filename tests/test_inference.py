@@ -14,7 +14,6 @@ from wahwah.analysis.predictions import HELD_OUT, held_out_values, members, part
 from wahwah.config.configtools import ConfigError, deep_merge
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import validate_run_config
-from wahwah.control.landscape import INITIAL_STATES
 from wahwah.experiments.observables import (OBSERVABLES, Setup, induced_phase_rad, procedure_ends, simulate,
                                             strobe_observables)
 from wahwah.experiments.virtualz import echo_phases, phase_per_pulse
@@ -46,7 +45,7 @@ def setup(run_raw):
     return Setup(run["pulses"], run["numerics"], run["stroboscopic"], run["landscape"])
 
 
-def test_parameters_read_the_supplement_and_write_a_valid_device():
+def test_parameters_read_the_supplement_and_write_a_valid_device(tmp_path):
     raw = load_device_file(DEVICE_FILE)
     centre = supplement_values(raw, PARAMETERS)
     assert centre == {"lambda1_b": 0.5, "lambda2_b": 1.2, "lambda2_a": 2.4, "lambda1_qb_drive_on_qa": 1.0,
@@ -62,17 +61,9 @@ def test_parameters_read_the_supplement_and_write_a_valid_device():
         assert dev.couplings["qb"]["qa"] == pytest.approx([1.4, 1.4 * 1.42])  # lambda_2 / lambda_1 kept
         assert dev.couplings["qb"]["qb"] == [0.9, 2.0]
     # the edited mapping is a device file the workflow accepts (model: calibrated loads it)
-    assert load_device_file_from(new)["name"] == raw["name"]
-
-
-def load_device_file_from(raw, tmp=None):
-    import tempfile
-    from pathlib import Path
-
-    with tempfile.TemporaryDirectory() as d:
-        path = Path(d) / "device.yaml"
-        path.write_text(yaml.safe_dump(raw))
-        return load_device_file(path)
+    path = tmp_path / "device.yaml"
+    path.write_text(yaml.safe_dump(new))
+    assert load_device_file(path)["name"] == raw["name"]
 
 
 def test_no_coupling_to_qb_leaves_it_untouched(setup):

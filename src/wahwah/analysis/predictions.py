@@ -194,7 +194,7 @@ def partition(items: list[dict], chunks: int) -> list[list[dict]]:
     return out
 
 
-# Headline numbers of the sensitivity chart: (quantity, where it comes from: train observable or held out)
+# Headline numbers of the sensitivity chart: train observables and held-out numbers, by name
 HEADLINES = ("fig2_drag_pi_leaked_fraction", "rb_qb_baseline_eps", "rb_qa_baseline_eps", "rb_qb_alt_drag_eps",
              "rb_qb_alt_wahwah_eps", "rb_qb_alt_drag_A", "qpt_drag_shortfall", "phase_qb_wahwah_pi_deg",
              "phase_qb_wahwah_pi2_deg", "phase_qa_drag_pi_deg")
