@@ -26,6 +26,7 @@ if RUN["model"] == "supplement":
 include: "workflow/rules/speed_map.smk"
 include: "workflow/rules/scorecard.smk"
 include: "workflow/rules/beyond.smk"
+include: "workflow/rules/chip.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -232,6 +232,18 @@ inference:                      # calibrate the uncertain couplings on Figs. 2, 
     qpt_sequences: 4            # of tomography's Q_a sequences, per reduced member
     qpt_t_idle_us: [0.1, 0.2, 0.3, 0.5, 1.0]
 
+chip:                           # beyond the paper: N transmons on one feedline (target chip; config/README.md, "Chips of N transmons")
+  enabled: false                # true: rule all builds it too
+  device: config/devices/four_transmon_example.yaml   # hypothetical four-transmon chip (qa, qb as in the paper)
+  bias_point: 1
+  tg_ns: 16                     # gate time of every pulse of the stage
+  # collision map and multi-spectator design
+  collisions: {}
+  design: {}
+  # simultaneous gates and simultaneous RB
+  simultaneous:
+    pair: [qa, qb]              # driven at once
+
 optimal:                        # `wahwah design --family optimal`: sine-series Q_a pulses as played (config/README.md, "Optimal pulses")
   basis: 12                     # sine terms per quadrature, 2 <= K <= t_g * sample_rate_GSps
   max_amplitude_MHz: 100.0      # bound on |Omega| / 2pi of the played samples (soft penalty; true peak reported)

@@ -76,16 +76,17 @@ def describe(device: Device) -> str:
     s = device_summary(device, levels=3)  # levels 0, 1, 2: lambda_1 and lambda_2
     delta = s["delta_MHz"]
     lines = [f"{s['name']}, bias point {s['bias_point']}"]
-    for name in TRANSMONS:
+    for name in device.names:
         t = s["transmons"][name]
         lines.append(f"  {name}: f01 = {t['f01_GHz']:.4f} GHz, f12 = {t['f12_GHz']:.4f} GHz "
                      f"(anharmonicity {t['anharmonicity_MHz']:.1f} MHz)")
-    lines.append(f"  delta/2pi = f12_b - f01_a = {delta:+.1f} MHz; speed limit 2pi/|delta| = "
-                 f"{speed_limit_ns(delta):.2f} ns")
+    if delta is not None:
+        lines.append(f"  delta/2pi = f12_b - f01_a = {delta:+.1f} MHz; speed limit 2pi/|delta| = "
+                     f"{speed_limit_ns(delta):.2f} ns")
     lines.append("  couplings (lambda_1, lambda_2) of each drive:")
-    for drive in TRANSMONS:
+    for drive in device.couplings:
         d = s["drives"][drive]
-        parts = ", ".join(f"{k}: ({d['couplings'][k][0]:.3g}, {d['couplings'][k][1]:.3g})" for k in TRANSMONS)
+        parts = ", ".join(f"{k}: ({d['couplings'][k][0]:.3g}, {d['couplings'][k][1]:.3g})" for k in device.names)
         lines.append(f"    drive {drive} (carrier {d['carrier_GHz']:.4f} GHz): {parts}")
     return "\n".join(lines)
 

@@ -26,13 +26,28 @@ def deep_merge(base: dict, update: dict) -> dict:
     return out
 
 
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """A safe YAML loader that refuses a key given twice in one mapping (PyYAML keeps the last silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key!r} appears twice in one mapping (line {key_node.start_mark.line + 1}); "
+                    "allowed: each key once", key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
 def load_yaml(path: str | Path, what: str = "file") -> dict:
-    """Read a YAML mapping, raising ConfigError for a missing file or invalid YAML."""
+    """Read a YAML mapping, raising ConfigError for a missing file, invalid YAML or a duplicate key."""
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"{path}: {what} does not exist")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.load(path.read_text(), Loader=_UniqueKeyLoader)
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML: {exc}") from None
     if not isinstance(data, dict):
@@ -70,6 +85,9 @@ def _describe(error: jsonschema.ValidationError) -> str:
     if validator in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
         rel = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}
         return f"got {error.instance!r}; must be {rel[validator]} {error.validator_value}"
+    if validator in ("minItems", "minProperties"):
+        return f"got {len(error.instance)} entr{'y' if len(error.instance) == 1 else 'ies'}; at least " \
+               f"{error.validator_value} required ({schema.get('description', 'see the schema')})"
     return error.message
 
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from collections import Counter
 
-from wahwah.config.configtools import ConfigError, file_setting, key_path, validate
-from wahwah.config.devicefile import load_device_file
+from wahwah.config.configtools import ConfigError, file_setting, key_path, load_yaml, validate
+from wahwah.config.devicefile import TRANSMONS, load_device_file
 
 
 def table_key(row: dict) -> tuple:
@@ -21,6 +21,8 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
     """Return (filled config, validated device mapping); raise ConfigError naming file and key."""
     files = [str(f) for f in configfiles]
     default_file = files[-1] if files else "<config>"
+    for f in files:  # a key given twice in one file (Snakemake's loader keeps the last silently)
+        load_yaml(f, "config file")
 
     def where(parts: list) -> str:
         return file_setting(parts, files, default_file)
@@ -31,6 +33,11 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
 
     def fail(parts: list, message: str):
         raise ConfigError(f"{where(parts)}: key '{key_path(parts)}': {message}")
+
+    missing = [k for k in TRANSMONS if k not in device["transmons"]]
+    if missing:
+        fail(["device"], f"{cfg['device']} has no transmon {missing[0]!r}: the paper's stages drive the pair "
+             f"{list(TRANSMONS)} (other transmons are spectators of the chip stage); allowed: a device with both")
 
     for i, b in enumerate(cfg["bias_points"]):
         if b not in known:
@@ -71,6 +78,7 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
         fail(["decoherence", "idling", "t_max_us"], f"must not exceed decoherence.t_max_us = {dec['t_max_us']}")
     check_rb(cfg, counts, fail)
     check_qpt(cfg, fail)
+    check_chip(cfg, fail)
     if cfg["beyond"]["bias_point"] not in cfg["bias_points"]:
         fail(["beyond", "bias_point"], f"must be one of bias_points {cfg['bias_points']}")
     if float(cfg["readout"]["tg_ns"]) not in [float(t) for t in cfg["gate_times_ns"]]:
@@ -137,3 +145,20 @@ def check_qpt(cfg: dict, fail) -> None:
                  f"{cfg['decoherence']['t_max_us']} us with the preparation slot")
     if "full" not in budget["variants"]:
         fail(["qpt", "budget", "variants"], "must contain full (the model every other variant is compared with)")
+
+
+def check_chip(cfg: dict, fail) -> dict:
+    """The chip stage's device file is a valid device with the stage's bias point and pair; returns its mapping."""
+    chip = cfg["chip"]
+    try:
+        device = load_device_file(chip["device"])
+    except ConfigError as exc:
+        fail(["chip", "device"], f"{chip['device']} is not a valid device file: {exc}")
+    known = sorted(int(k) for k in device["bias_points"])
+    if chip["bias_point"] not in known:
+        fail(["chip", "bias_point"], f"bias point {chip['bias_point']} is not in {chip['device']}; allowed: {known}")
+    names = list(device["transmons"])
+    for i, k in enumerate(chip["simultaneous"]["pair"]):
+        if k not in names:
+            fail(["chip", "simultaneous", "pair", i], f"no transmon {k!r} in {chip['device']}; allowed: {names}")
+    return device

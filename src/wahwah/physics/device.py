@@ -11,9 +11,10 @@ from pathlib import Path
 import numpy as np
 
 from wahwah.config.configtools import ConfigError, deep_merge
-from wahwah.config.devicefile import TRANSMONS, load_device_file
+from wahwah.config.devicefile import RESERVED_SUFFIX, TRANSMONS, load_device_file
+
 TWO_PI = 2.0 * np.pi
-CARRIER_12_SUFFIX = "12"  # drive "<k>12": the carrier at f12 of transmon k (1-2 pulses)
+CARRIER_12_SUFFIX = RESERVED_SUFFIX  # drive "<k>12": the carrier at f12 of transmon k (1-2 pulses)
 
 
 def carrier_12(transmon: str) -> str:
@@ -29,7 +30,7 @@ def drive_line(drive: str) -> str:
     "Readout (issue 9)").
     """
     base = drive[: -len(CARRIER_12_SUFFIX)]
-    return base if drive.endswith(CARRIER_12_SUFFIX) and base in TRANSMONS else drive
+    return base if drive.endswith(CARRIER_12_SUFFIX) and base else drive
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,7 @@ class Transmon:
 
 @dataclass(frozen=True)
 class Device:
-    """Both transmons at one bias point and the couplings of each drive carrier.
+    """The transmons at one bias point and the couplings of each drive carrier to every transmon.
 
     couplings[drive][transmon] lists lambda_1, lambda_2, ... (relative units).
     """
@@ -71,6 +72,11 @@ class Device:
     transmons: dict
     couplings: dict
     source: str = ""
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Every transmon of the device, in file order."""
+        return tuple(self.transmons)
 
     def carrier_GHz(self, drive: str) -> float:
         """Carrier of a drive: the f01 of the transmon it is named after, or its f12 for ``"<k>12"``."""
@@ -118,7 +124,7 @@ def resolve(raw: dict, bias_point: int, source: str = "") -> Device:
             f"allowed: {sorted(int(k) for k in raw['bias_points'])}"
         )
     transmons = {}
-    for name in TRANSMONS:
+    for name in raw["transmons"]:
         merged = deep_merge(raw["transmons"][name], raw["bias_points"][key].get(name, {}))
         coh = merged.get("coherence", {})
         rabi = merged.get("rabi_ratio", {"01": 1.0, "12": np.sqrt(2.0)})
@@ -134,7 +140,7 @@ def resolve(raw: dict, bias_point: int, source: str = "") -> Device:
             rabi_12=float(rabi["12"]),
         )
     couplings = {}
-    for drive in TRANSMONS:
+    for drive in raw["drives"]:
         table = raw["drives"][drive].get("couplings")
         couplings[drive] = table if table else derived_couplings(transmons)
     return Device(raw["name"], int(bias_point), transmons, couplings, source)

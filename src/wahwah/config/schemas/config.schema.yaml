@@ -502,6 +502,44 @@ properties:
             minItems: 2
             items: {type: number, minimum: 0}
             default: [0.1, 0.2, 0.3, 0.5, 1.0]
+  chip:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      beyond the paper: a chip of N transmons on one feedline (target chip; config/README.md, "Chips of N
+      transmons"): the collision map of every drive and spectator, pulses that protect several spectators at
+      once, simultaneous gates and simultaneous RB of a pair
+    properties:
+      enabled: {type: boolean, default: false, description: "true: rule all builds the chip stage too"}
+      device: {type: string, default: config/devices/four_transmon_example.yaml, description: the chip's device file (any number >= 2 of transmons)}
+      bias_point: {type: integer, default: 1, description: a bias point of the chip's device file}
+      tg_ns: {$ref: "#/$defs/positive", default: 16.0, description: gate time of every pulse of the stage}
+      # --- collision map and multi-spectator design (control/chip.py, experiments/chip.py) ---
+      collisions:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties: {}
+      design:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties: {}
+      # --- simultaneous gates and simultaneous RB (experiments/simultaneous.py) ---
+      simultaneous:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          pair:
+            type: array
+            minItems: 2
+            maxItems: 2
+            uniqueItems: true
+            items: {type: string}
+            default: [qa, qb]
+            description: the two transmons driven at once (names of the chip's device file)
   optimal:
     type: object
     additionalProperties: false

@@ -42,40 +42,35 @@ $defs:
     properties:
       couplings:
         type: object
-        additionalProperties: false
-        required: [qa, qb]
-        properties:
-          qa: {$ref: "#/$defs/couplings"}
-          qb: {$ref: "#/$defs/couplings"}
+        description: one list per transmon of the device (checked in wahwah.config.devicefile)
+        additionalProperties: {$ref: "#/$defs/couplings"}
   couplings:
     type: array
     minItems: 2
+    description: lambda_1 (0-1) and lambda_2 (1-2) at least; the leakage transition must be reached
     items: {$ref: "#/$defs/positive"}
+  name:
+    type: string
+    pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+
 properties:
   name: {type: string}
   description: {type: string}
   transmons:
     type: object
-    additionalProperties: false
-    required: [qa, qb]
-    properties:
-      qa: {$ref: "#/$defs/transmon"}
-      qb: {$ref: "#/$defs/transmon"}
+    description: two or more transmons on one feedline, by name (a letter, then letters, digits, _)
+    minProperties: 2
+    propertyNames: {$ref: "#/$defs/name"}
+    additionalProperties: {$ref: "#/$defs/transmon"}
   bias_points:
     type: object
     minProperties: 1
     patternProperties:
       "^[0-9]+$":
         type: object
-        additionalProperties: false
-        properties:
-          qa: {$ref: "#/$defs/transmon"}
-          qb: {$ref: "#/$defs/transmon"}
+        additionalProperties: {$ref: "#/$defs/transmon"}
     additionalProperties: false
   drives:
     type: object
-    additionalProperties: false
-    required: [qa, qb]
-    properties:
-      qa: {$ref: "#/$defs/drive"}
-      qb: {$ref: "#/$defs/drive"}
+    description: one drive per transmon, named after it (its carrier is that transmon's f01)
+    additionalProperties: {$ref: "#/$defs/drive"}
