@@ -169,17 +169,28 @@ def fill(text, **extra):
 REPORT_FIGURES = sorted(_declared(r"results/figures/([^/]+)\.png", ALL_TARGETS), key=figure_order)
 
 
+TABLE_FOLDERS = {"tables": "", "chip": "chip_"}  # results/<folder>/<name>.csv is report table <prefix><name>
+
+
+def table_name(path):
+    """Report name of a table file: results/tables/<name>.csv -> <name>, results/chip/<name>.csv -> chip_<name>."""
+    folder, stem = Path(path).parent.name, Path(path).stem
+    return TABLE_FOLDERS[folder] + stem
+
+
 def tables_the_run_builds():
-    """The results/tables/<name>.csv in ALL_TARGETS and those the rules making ALL_TARGETS read (their
-    static inputs, transitively): every table `rule all` writes, and no optional stage's table."""
+    """The tables (results/tables/*.csv, results/chip/*.csv) in ALL_TARGETS and those the rules making ALL_TARGETS
+    read (their static inputs, transitively): every table `rule all` writes, and no optional stage's table.
+    Returns {report name: path}."""
     producers = [r for r in workflow.rules if r.name != "all"]
     todo, seen, tables = [str(t) for t in ALL_TARGETS], set(), []
+    pattern = rf"results/({'|'.join(TABLE_FOLDERS)})/[^/]+\.csv"
     while todo:
         path = todo.pop(0)
         if path in seen or not path.startswith("results/"):
             continue
         seen.add(path)
-        if re.fullmatch(r"results/tables/[^/]+\.csv", path):
+        if re.fullmatch(pattern, path) and path not in tables:
             tables.append(path)
         for r in producers:
             if not r.is_producer(path):
@@ -191,10 +202,11 @@ def tables_the_run_builds():
                         todo.append(apply_wildcards(str(item), wildcards))
                     except Exception:  # a wildcard the output does not define
                         pass
-    return _declared(r"results/tables/([^/]+)\.csv", tables)
+    return {table_name(p): p for p in tables}
 
 
-REPORT_TABLES = sorted(tables_the_run_builds(), key=lambda t: t != "scorecard")  # the scorecard first
+REPORT_TABLE_PATHS = tables_the_run_builds()
+REPORT_TABLES = sorted(REPORT_TABLE_PATHS, key=lambda t: t != "scorecard")  # the scorecard first
 
 
 def figure_entry(name):
@@ -284,7 +296,7 @@ rule report_figure:
 
 rule report_table:
     input:
-        "results/tables/{table}.csv",
+        lambda wc: REPORT_TABLE_PATHS[wc.table],
     output:
         report("results/report/tables/{table}.csv", caption="../report/table.rst",
                category=REPORT_CATEGORIES["tables"], labels=lambda wc: REPORT_TABLE_INFO[wc.table]["labels"]),
