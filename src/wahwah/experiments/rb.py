@@ -72,7 +72,7 @@ class _Run:
         self.frame = {c: np.zeros(n) for c in sequences}
 
     def copy(self) -> "_Run":
-        out = object.__new__(_Run)
+        out = object.__new__(type(self))
         out.__dict__.update(self.__dict__)
         out.batch = {k: b.copy() for k, b in self.batch.items()}
         out.frame = {c: f.copy() for c, f in self.frame.items()}
@@ -85,6 +85,11 @@ class _Run:
         drive = phase + self.frame[carrier]
         for b in self.batch.values():
             b.pulse(gate, drive, active)
+        self.advance(carrier, theta, code, phase)
+
+    def advance(self, carrier: str, theta: str, code: np.ndarray, phase: np.ndarray) -> None:
+        """The frames after a slot of ``carrier``: its virtual Zs and the compensation of its pulses."""
+        active = code == PULSE
         self.frame[carrier] = self.frame[carrier] - np.where(code == VIRTUAL_Z, phase, 0.0)
         for k in self.frame:  # the pulse's own virtual Z (k = carrier) and the spectator's compensation
             alpha = self.comp.get((k, carrier, theta), 0.0)
@@ -114,21 +119,31 @@ def simulate_rb(system: OpenSystem, sequences: dict[str, Sequences], pulses: dic
 
     def slot(r: _Run, role: str, k: int) -> None:
         for c in order:
-            s = sequences[c]
-            code, phase = {"pauli": (s.pauli_code, s.pauli_phase), "pi2": (s.half_code, s.half_phase),
-                           "recovery": (s.recovery_code, s.recovery_phase)}[role]
+            code, phase = slot_codes(sequences[c], role)
             r.gate(c, "pi" if role == "pauli" else "pi/2", code[:, k], phase[:, k])
             r.idle(gap)
 
+    return sweep(run, slot, n_points, n_max, sequences)
+
+
+def slot_codes(s: Sequences, role: str) -> tuple[np.ndarray, np.ndarray]:
+    """(gate codes, phases) (S, n_max + 1) of a slot role: pauli, pi2 or recovery."""
+    return {"pauli": (s.pauli_code, s.pauli_phase), "pi2": (s.half_code, s.half_phase),
+            "recovery": (s.recovery_code, s.recovery_phase)}[role]
+
+
+def sweep(run: _Run, slot, n_points: np.ndarray, n_max: int, sequences: dict[str, Sequences]) -> RBResult:
+    """Propagate the trunk P_0 H_1 P_1 ... with ``slot(run, role, k)`` and branch off each data point
+    (recovery and last Pauli); populations of every transmon of ``run`` at the points."""
     points = sorted(int(p) for p in n_points)
-    pops = {k: [] for k in TRANSMONS}
+    pops = {k: [] for k in run.batch}
     for k in range(n_max + 1):
         if k in points:
             branch = run.copy()
             if k > 0:
                 slot(branch, "recovery", k)
             slot(branch, "pauli", k)
-            for t in TRANSMONS:
+            for t in run.batch:
                 pops[t].append(branch.batch[t].populations())
         if k == max(points):
             break
