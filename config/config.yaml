@@ -242,7 +242,12 @@ chip:                           # beyond the paper: N transmons on one feedline 
   design: {}
   # simultaneous gates and simultaneous RB
   simultaneous:
-    pair: [qa, qb]              # driven at once
+    pair: [qa, qb]              # driven at once (the RB engine's pair; first: the Wah-Wah transmon)
+    families: [drag, wahwah]    # drag: both DRAG; wahwah: first Table S3 Wah-Wah (A calibrated), second DRAG
+    relative_phases: 64         # relative carrier phases of the gate table's mean and worst case
+    phase_points: 15            # odd K of the relative-phase interpolant of the RB pair superoperators
+    tb_ns: 2.0                  # buffer of standard and simultaneous RB, t_s = 2 (t_g + t_b)
+    alternating_tb_ns: null     # buffer of alternating RB; null: t_g + 4 ns
 
 optimal:                        # `wahwah design --family optimal`: sine-series Q_a pulses as played (config/README.md, "Optimal pulses")
   basis: 12                     # sine terms per quadrature, 2 <= K <= t_g * sample_rate_GSps

@@ -12,6 +12,76 @@ CHIP_TARGETS = []  # each part below adds what the target builds
 
 
 # --- simultaneous gates and simultaneous RB --------------------------------------------------
+# The pair's pulses calibrated on the chip device, their errors alone and both at once (results/chip/
+# simultaneous_gates.csv), and standard, alternating and simultaneous RB on the open-system engine with the
+# RB stage's noise, sequences and counts (results/chip/simultaneous_rb.csv; figure simultaneous_rb).
+SIM = CHIP["simultaneous"]
+SIM_CFG = {k: RUN[k] for k in ("pulses", "numerics", "calibration")}
+
+
+rule chip_simultaneous_gates:
+    input:
+        device=CHIP["device"],
+        code=src("experiments/simultaneous"),
+    output:
+        pulses="results/chip/simultaneous_pulses.csv",
+        gates="results/chip/simultaneous_gates.csv",
+    params:
+        chip=CHIP,
+        cfg=SIM_CFG,
+    log:
+        "results/logs/chip/simultaneous_gates.log",
+    benchmark:
+        "results/benchmarks/chip_simultaneous_gates.tsv"
+    script:
+        "../scripts/chip_simultaneous_gates.py"
+
+
+rule chip_simultaneous_rb:
+    input:
+        correlation=NOISE_FIT,
+        pulses="results/chip/simultaneous_pulses.csv",
+        device=CHIP["device"],
+        code=src("experiments/simultaneous", "analysis/rb"),
+    output:
+        table="results/chip/simultaneous_rb.csv",
+        decays="results/chip/simultaneous_rb_decays.csv",
+    params:
+        device=CHIP["device"],
+        overrides={},
+        numerics=RUN["numerics"],
+        settings=DEC,
+        rb=RB,
+        chip=CHIP,
+    log:
+        "results/logs/chip/simultaneous_rb.log",
+    benchmark:
+        "results/benchmarks/chip_simultaneous_rb.tsv"
+    script:
+        "../scripts/chip_simultaneous_rb.py"
+
+
+rule fig_simultaneous_rb:
+    input:
+        table="results/chip/simultaneous_rb.csv",
+        decays="results/chip/simultaneous_rb_decays.csv",
+        code=src("figures/simultaneous_rb"),
+    output:
+        pdf="results/figures/simultaneous_rb.pdf",
+        png="results/figures/simultaneous_rb.png",
+        csv="results/figures/simultaneous_rb.csv",
+    log:
+        "results/logs/figures/simultaneous_rb.log",
+    script:
+        "../scripts/fig_simultaneous_rb.py"
+
+
+localrules:
+    fig_simultaneous_rb,
+
+
+CHIP_TARGETS.extend(["results/chip/simultaneous_gates.csv", "results/chip/simultaneous_rb.csv"]
+                    + [f"results/figures/simultaneous_rb.{ext}" for ext in ("pdf", "png", "csv")])
 
 
 

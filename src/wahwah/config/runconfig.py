@@ -161,4 +161,20 @@ def check_chip(cfg: dict, fail) -> dict:
     for i, k in enumerate(chip["simultaneous"]["pair"]):
         if k not in names:
             fail(["chip", "simultaneous", "pair", i], f"no transmon {k!r} in {chip['device']}; allowed: {names}")
+    sim = chip["simultaneous"]
+    if sorted(sim["pair"]) != ["qa", "qb"]:
+        fail(["chip", "simultaneous", "pair"], f"{sim['pair']}: the open-system engine's RB runs the pair qa, qb; "
+             "allowed: [qa, qb] or [qb, qa]")
+    if sim["phase_points"] % 2 == 0:
+        fail(["chip", "simultaneous", "phase_points"], f"{sim['phase_points']} is even; allowed: an odd number")
+    if sim["alternating_tb_ns"] is not None and sim["alternating_tb_ns"] < chip["tg_ns"] + 4.0:
+        fail(["chip", "simultaneous", "alternating_tb_ns"], f"{sim['alternating_tb_ns']} ns leaves no room for the "
+             f"other pulse; allowed: >= t_g + 4 = {chip['tg_ns'] + 4.0:g} ns")
+    if "wahwah" in sim["families"]:
+        rows = {table_key(r) for r in cfg["pulses"]["table"]}
+        if not all((chip["bias_point"], float(chip["tg_ns"]), sim["pair"][0], "wahwah", th) in rows
+                   for th in ("pi", "pi/2")):
+            fail(["chip", "simultaneous", "families"], f"wahwah needs Table S3 rows (pulses.table) of "
+                 f"{sim['pair'][0]} at bias point {chip['bias_point']} and t_g = {chip['tg_ns']:g} ns; allowed "
+                 "without them: [drag]")
     return device

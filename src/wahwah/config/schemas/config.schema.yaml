@@ -539,7 +539,18 @@ properties:
             uniqueItems: true
             items: {type: string}
             default: [qa, qb]
-            description: the two transmons driven at once (names of the chip's device file)
+            description: "the two transmons driven at once (names of the chip's device file); the RB engine runs the pair qa, qb (first: the Wah-Wah transmon)"
+          families:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [drag, wahwah]}
+            default: [drag, wahwah]
+            description: "pulse families: drag (each transmon's own calibrated DRAG), wahwah (the first transmon's Table S3 Wah-Wah, A calibrated; the second DRAG)"
+          relative_phases: {type: integer, minimum: 1, default: 64, description: "relative carrier phases psi (uniform in [0, 2 pi)) of the gate table's mean and worst case"}
+          phase_points: {type: integer, minimum: 1, default: 15, description: "odd number K of relative phases whose trigonometric interpolant gives the RB pair superoperators at any psi (K = 15: 1e-14 at 4 levels)"}
+          tb_ns: {type: number, minimum: 0, default: 2.0, description: "buffer t_b of standard and simultaneous RB (t_s = 2 (t_g + t_b))"}
+          alternating_tb_ns: {type: [number, "null"], default: null, description: "buffer of alternating RB (the other pulse centred in it); null: t_g + 4 ns, >= t_g + 4"}
   optimal:
     type: object
     additionalProperties: false
