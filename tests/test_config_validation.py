@@ -82,6 +82,14 @@ CASES = [
     ("unknown AWG filter", {"beyond": {"awg": {"filter": "bessel"}}}, "user.yaml", "beyond.awg.filter", "allowed values"),
     ("typo in device key", {"device_overrides": {"transmons": {"qa": {"f01_Ghz": 6.3}}}},
      "user.yaml", "transmons.qa.f01_Ghz", "allowed keys"),
+    ("simultaneous pair off the engine", {"chip": {"simultaneous": {"pair": ["qa", "qc"]}}}, "user.yaml",
+     "chip.simultaneous.pair", "allowed: [qa, qb]"),
+    ("even relative-phase grid", {"chip": {"simultaneous": {"phase_points": 14}}}, "user.yaml",
+     "chip.simultaneous.phase_points", "allowed: an odd number"),
+    ("alternating buffer too short", {"chip": {"simultaneous": {"alternating_tb_ns": 10.0}}}, "user.yaml",
+     "chip.simultaneous.alternating_tb_ns", "allowed: >= t_g + 4"),
+    ("wahwah without Table S3 rows", {"chip": {"tg_ns": 18.0}}, "config.yaml", "chip.simultaneous.families",
+     "allowed without them: [drag]"),
 ]
 
 
