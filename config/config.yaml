@@ -243,7 +243,10 @@ chip:                           # beyond the paper: N transmons on one feedline 
   # simultaneous gates and simultaneous RB
   simultaneous:
     pair: [qa, qb]              # driven at once (the RB engine's pair; first: the Wah-Wah transmon)
-    families: [drag, wahwah]    # drag: both DRAG; wahwah: first Table S3 Wah-Wah (A calibrated), second DRAG
+    families: [drag, wahwah, joint]   # drag: both DRAG; wahwah: first Table S3 Wah-Wah (A calibrated), second DRAG;
+                                # joint: both sine series optimised together under simultaneous driving
+    joint: {basis: 8, phases: 8, max_amplitude_MHz: 100.0, alone_weight: 1.0, max_iterations: 100}   # joint optimiser (from
+                                # DRAG): mean over phases of both errors + alone_weight x each played alone
     relative_phases: 64         # relative carrier phases of the gate table's mean and worst case
     phase_points: 15            # odd K of the relative-phase interpolant of the RB pair superoperators
     tb_ns: 2.0                  # buffer of standard and simultaneous RB, t_s = 2 (t_g + t_b)

@@ -12,7 +12,7 @@ from wahwah.experiments.simultaneous import family_gates, simulate_simultaneous,
 from wahwah.physics.device import load_device
 from wahwah.physics.engine import open_system
 from wahwah.physics.model import driven_transmon
-from wahwah.physics.multitone import Tone, transmon_superop
+from wahwah.physics.multitone import Tone, transmon_propagator, transmon_superop
 from wahwah.physics.pulses import THETAS, Shape
 from wahwah.physics.superop import unvec, vec
 
@@ -105,3 +105,26 @@ def test_simultaneous_rb_matches_direct_propagation(chip, system, drag):
     for theta, codes, phases in slots:
         ideal = ideal_gate(codes["qa"], phases["qa"], THETAS[theta]) @ ideal
     assert int(abs(ideal[1]) ** 2 > 0.5) == result.ideal_level["qa"][0, 0]
+
+
+def test_joint_objective_is_the_direct_propagation_and_its_gradient_exact(chip, drag):
+    """The joint objective's errors are those of the pair propagated directly, and its gradient matches finite
+    differences; a few iterations lower the mean simultaneous error."""
+    from wahwah.control.gates import gate_errors
+    from wahwah.control.joint import JointObjective, optimise_joint
+
+    obj = JointObjective(chip, PAIR, np.pi, 16.0, 5, LEVELS, DT, 3, 0.6, alone_weight=0.7)
+    x = obj.project({k: drag[k]["pi"] for k in PAIR})
+    pulses, errors = obj.pulses(x), obj.errors(x)
+    for i, k in enumerate(PAIR):
+        other = PAIR[1 - i]
+        direct = [gate_errors(transmon_propagator(chip, k, [Tone(k, pulses[k], 1.0), Tone(other, pulses[other], 1.0, p)],
+                                                  LEVELS, DT), np.pi) for p in obj.psi]
+        assert np.allclose(errors[k], direct, rtol=1e-9, atol=1e-13)
+    value, grad = obj(x)
+    step = 1e-6 * np.random.default_rng(3).standard_normal(x.size)
+    assert (obj(x + step)[0] - obj(x - step)[0]) / 2 == pytest.approx(grad @ step, rel=1e-5)
+    best = optimise_joint(chip, PAIR, np.pi, 16.0, {k: drag[k]["pi"] for k in PAIR},
+                          {"basis": 5, "phases": 3, "max_amplitude_MHz": 100.0, "alone_weight": 1.0,
+                           "max_iterations": 15}, LEVELS, DT)
+    assert sum(best.mean_error.values()) < 0.5 * sum(best.start_mean_error.values())

@@ -55,6 +55,6 @@ optimal:                        # the exported optimal pulses (beyond): one chea
   max_iterations: 40
 chip:                           # simultaneous gates and RB (issue 15 part 3): few relative phases, one family each
   simultaneous:
-    families: [drag, wahwah]
     relative_phases: 8
     phase_points: 11
+    joint: {basis: 4, phases: 3, max_iterations: 10}

@@ -41,6 +41,7 @@ rule chip_simultaneous_rb:
     input:
         correlation=NOISE_FIT,
         pulses="results/chip/simultaneous_pulses.csv",
+        gates="results/chip/simultaneous_gates.csv",
         device=CHIP["device"],
         code=src("experiments/simultaneous", "analysis/rb"),
     output:

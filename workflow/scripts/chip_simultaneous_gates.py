@@ -5,7 +5,7 @@ import time
 import pandas as pd
 
 from common import logger
-from wahwah.experiments.simultaneous import family_pulses, pair_pulse_table, simultaneous_gate_rows
+from wahwah.experiments.simultaneous import family_pulses, joint_pulse_rows, pair_pulse_table, simultaneous_gate_rows
 from wahwah.io import write_table
 from wahwah.physics.device import load_device
 
@@ -17,7 +17,12 @@ device = load_device(chip["device"], chip["bias_point"])
 pair = tuple(sim["pair"])
 start = time.perf_counter()
 pulses = pair_pulse_table(device, pair, cfg, float(chip["tg_ns"]), levels, dt)
-log.info("pulses (%.1f s):\n%s", time.perf_counter() - start, pulses.to_string())
+log.info("calibrated (%.1f s):\n%s", time.perf_counter() - start, pulses.to_string())
+if "joint" in sim["families"]:
+    joint = joint_pulse_rows(device, pair, family_pulses(pulses, pair, "drag"), float(chip["tg_ns"]), sim["joint"],
+                             levels, dt)
+    pulses = pd.concat([pulses, pd.DataFrame(joint)], ignore_index=True)
+    log.info("jointly optimised (%.1f s):\n%s", time.perf_counter() - start, pd.DataFrame(joint).to_string())
 rows = []
 for family in sim["families"]:
     rows += simultaneous_gate_rows(device, pair, family_pulses(pulses, pair, family), family, levels, dt,

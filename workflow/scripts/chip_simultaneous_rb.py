@@ -18,6 +18,7 @@ tg, pair = float(chip["tg_ns"]), tuple(sim["pair"])
 buffers = {"standard": sim["tb_ns"], "alternating": sim["alternating_tb_ns"] or tg + 4.0, "simultaneous": sim["tb_ns"]}
 system = open_system_of(snakemake, chip["bias_point"])
 table = pd.read_csv(snakemake.input.pulses)
+gate_table = pd.read_csv(snakemake.input.gates)
 span = 1e3 * rb["span_us"]
 pauli = rb["pauli_sets"][0]
 n_max = n_max_for(span, tg, min(buffers.values()))
@@ -30,7 +31,7 @@ for family in sim["families"]:
                          p.settings["cache_dir"])
     built = time.perf_counter() - start
     data = protocols(system, sequences, gates, pair, tg, buffers, span, rb["data_points"],
-                     compensation_of(table, pair, family, rb["virtual_z"]))
+                     compensation_of(table, pair, family, rb["virtual_z"], gate_table))
     log.info("%s: superoperators %.1f s, RB %.1f s", family, built, time.perf_counter() - start - built)
     for (protocol, k), (ts, n, f) in data.items():
         key = {"family": family, "protocol": protocol, "transmon": k, "other": pair[1 - pair.index(k)], "tg_ns": tg,

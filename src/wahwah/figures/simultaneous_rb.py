@@ -11,9 +11,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from wahwah.figures.style import ENVELOPE_STYLE
-
 PROTOCOLS = {"standard": "#7f7f7f", "alternating": "#1f77b4", "simultaneous": "#d62728"}
+FAMILIES = {"drag": ("DRAG", "--"), "wahwah": ("Wah-Wah", "-"), "joint": ("joint optimal", ":")}
 
 
 def eps_frame(table: pd.DataFrame) -> pd.DataFrame:
@@ -38,7 +37,7 @@ def plot_simultaneous_rb(frame: pd.DataFrame, decays: pd.DataFrame):
             ts = sel.t_s_ns.dropna()
             label = f"{protocol} ($t_s$ = {ts.iloc[0]:g} ns)" if len(ts) else protocol
             ax.bar(x, 100 * sel.eps, width, color=color, yerr=100 * np.clip(err, 0, None), capsize=2, label=label)
-        ax.set_xticks(np.arange(len(families)), [ENVELOPE_STYLE.get(f, {"label": f})["label"] for f in families])
+        ax.set_xticks(np.arange(len(families)), [FAMILIES.get(f, (f,))[0] for f in families])
         ax.set_yscale("log")
         ax.set_ylabel("EPS (%)")
         ax.set_title(f"{k} (t$_g$ = {frame.tg_ns.iloc[0]:g} ns)", fontsize=9)
@@ -48,7 +47,7 @@ def plot_simultaneous_rb(frame: pd.DataFrame, decays: pd.DataFrame):
             for family in families:
                 d = decays[(decays.transmon == k) & (decays.protocol == protocol) & (decays.family == family)]
                 ax.errorbar(d.n_pi2, d.fidelity_mean, d.fidelity_sem, color=color, ms=2.5, marker="o", lw=0.9,
-                            ls=ENVELOPE_STYLE.get(family, {"ls": "-"})["ls"], label=f"{protocol}, {family}")
+                            ls=FAMILIES.get(family, (family, "-"))[1], label=f"{protocol}, {family}")
         ax.set_xlabel(r"number of $\pi/2$ pulses $N$")
         ax.set_ylabel(f"fidelity of {k}")
         ax.legend(fontsize=6, frameon=False, ncol=2)

@@ -544,9 +544,20 @@ properties:
             type: array
             minItems: 1
             uniqueItems: true
-            items: {enum: [drag, wahwah]}
-            default: [drag, wahwah]
-            description: "pulse families: drag (each transmon's own calibrated DRAG), wahwah (the first transmon's Table S3 Wah-Wah, A calibrated; the second DRAG)"
+            items: {enum: [drag, wahwah, joint]}
+            default: [drag, wahwah, joint]
+            description: "pulse families: drag (each transmon's own calibrated DRAG), wahwah (the first transmon's Table S3 Wah-Wah, A calibrated; the second DRAG), joint (both sine series optimised together under simultaneous driving)"
+          joint:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: jointly optimised pairs (control/joint.py), started from the DRAG pair
+            properties:
+              basis: {type: integer, minimum: 2, default: 8, description: "sine terms sin(k pi t / t_g), k = 1..K, per quadrature and transmon"}
+              phases: {type: integer, minimum: 1, default: 8, description: relative carrier phases (uniform) of the objective's mean of both gate errors}
+              max_amplitude_MHz: {$ref: "#/$defs/positive", default: 100.0, description: "bound on every sine coefficient / 2pi (MHz; L-BFGS-B box)"}
+              alone_weight: {type: number, minimum: 0, default: 1.0, description: "weight of each pulse's error played alone beside the simultaneous mean (RB plays a pulse alone where the other sequence idles)"}
+              max_iterations: {type: integer, minimum: 1, default: 100, description: L-BFGS-B iterations per angle}
           relative_phases: {type: integer, minimum: 1, default: 64, description: "relative carrier phases psi (uniform in [0, 2 pi)) of the gate table's mean and worst case"}
           phase_points: {type: integer, minimum: 1, default: 15, description: "odd number K of relative phases whose trigonometric interpolant gives the RB pair superoperators at any psi (K = 15: 1e-14 at 4 levels)"}
           tb_ns: {type: number, minimum: 0, default: 2.0, description: "buffer t_b of standard and simultaneous RB (t_s = 2 (t_g + t_b))"}
