@@ -1,5 +1,7 @@
 """Several transmons under several carriers at once, per transmon (physics.multitone, issue 15 part 1)."""
 
+import itertools
+
 import numpy as np
 import pytest
 import qutip
@@ -39,7 +41,7 @@ def piecewise_propagator(ham, tones, c_ops=None):
     """QuTiP propagator over WINDOW, restarted at every pulse edge (the envelopes' kinks)."""
     edges = sorted({*WINDOW} | {t.t0_ns for t in tones} | {t.end_ns for t in tones})
     out = None
-    for a, b in zip(edges[:-1], edges[1:]):
+    for a, b in itertools.pairwise(edges):
         u = qutip.propagator(ham, [a, b], c_ops=c_ops, options=TIGHT)[-1].full()
         out = u if out is None else u @ out
     return out
@@ -53,8 +55,8 @@ def own_frames(dev, names, frame, t):
     return w
 
 
-def test_three_transmons_match_the_joint_space(chip):
-    """Tensor product of per-transmon propagators = the 27-dim feedline Hamiltonian (one common frame)."""
+def joint_propagator(dev):
+    """The 27-dim propagator of the feedline Hamiltonian over WINDOW (carrier a's frame, then each own frame)."""
     eye = qutip.qeye(LEVELS)
 
     def emb(op, j):
@@ -62,13 +64,18 @@ def test_three_transmons_match_the_joint_space(chip):
         ops[j] = qutip.Qobj(op)
         return qutip.tensor(*ops)
 
-    terms = [sum(emb(np.diag(chip.frame_energies(k, "qa", LEVELS)), j) for j, k in enumerate(NAMES))]
+    terms = [sum(emb(np.diag(dev.frame_energies(k, "qa", LEVELS)), j) for j, k in enumerate(NAMES))]
     for tone in TONES:  # the one feedline: each carrier's field on every transmon at once
         for which in (0, 1):
-            op = sum(emb(ladder_terms(chip.lambdas(tone.carrier, k, LEVELS))[which], j) for j, k in enumerate(NAMES))
-            terms.append([op, coefficient(chip, tone, "qa", which)])
+            op = sum(emb(ladder_terms(dev.lambdas(tone.carrier, k, LEVELS))[which], j) for j, k in enumerate(NAMES))
+            terms.append([op, coefficient(dev, tone, "qa", which)])
     joint = piecewise_propagator(qutip.QobjEvo(terms), TONES)
-    joint = own_frames(chip, NAMES, "qa", WINDOW[1])[:, None] * joint
+    return own_frames(dev, NAMES, "qa", WINDOW[1])[:, None] * joint
+
+
+def test_three_transmons_match_the_joint_space(chip):
+    """Tensor product of per-transmon propagators = the 27-dim feedline Hamiltonian (one common frame)."""
+    joint = joint_propagator(chip)
     us = [transmon_propagator(chip, k, TONES, LEVELS, 0.005, WINDOW) for k in NAMES]
     product = np.kron(np.kron(us[0], us[1]), us[2])
     assert np.abs(product - joint).max() < 1e-9

@@ -121,7 +121,7 @@ def test_joint_objective_is_the_direct_propagation_and_its_gradient_exact(chip, 
         direct = [gate_errors(transmon_propagator(chip, k, [Tone(k, pulses[k], 1.0), Tone(other, pulses[other], 1.0, p)],
                                                   LEVELS, DT), np.pi) for p in obj.psi]
         assert np.allclose(errors[k], direct, rtol=1e-9, atol=1e-13)
-    value, grad = obj(x)
+    _, grad = obj(x)
     step = 1e-6 * np.random.default_rng(3).standard_normal(x.size)
     assert (obj(x + step)[0] - obj(x - step)[0]) / 2 == pytest.approx(grad @ step, rel=1e-5)
     best = optimise_joint(chip, PAIR, np.pi, 16.0, {k: drag[k]["pi"] for k in PAIR},

@@ -53,7 +53,7 @@ speed_map:
 optimal:                        # the exported optimal pulses (beyond): one cheap start per seed
   random_starts: 0
   max_iterations: 40
-chip:                           # simultaneous gates and RB (issue 15 part 3): few relative phases, one family each
+chip:                           # simultaneous gates and RB (issue 15 part 3): few relative phases, a short joint optimisation
   simultaneous:
     relative_phases: 8
     phase_points: 11

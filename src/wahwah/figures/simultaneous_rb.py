@@ -17,9 +17,10 @@ FAMILIES = {"drag": ("DRAG", "--"), "wahwah": ("Wah-Wah", "-"), "joint": ("joint
 
 def eps_frame(table: pd.DataFrame) -> pd.DataFrame:
     """The EPS table in plotting order (transmon, family, protocol)."""
-    order = {p: i for i, p in enumerate(PROTOCOLS)}
-    return table.sort_values(["transmon", "family", "protocol"], key=lambda c: c.map(order) if c.name == "protocol"
-                             else c, ignore_index=True)
+    order = {c: {v: i for i, v in enumerate(keys)} for c, keys in (("protocol", PROTOCOLS), ("family", FAMILIES))}
+    return table.sort_values(["transmon", "family", "protocol"],
+                             key=lambda c: c.map(order[c.name]).fillna(len(order[c.name])) if c.name in order else c,
+                             ignore_index=True)
 
 
 def plot_simultaneous_rb(frame: pd.DataFrame, decays: pd.DataFrame):

@@ -187,7 +187,7 @@ class PairSuperops:
     def superop(self, transmon: str, theta1, theta2) -> np.ndarray:
         """S_k(theta_1, theta_2) (..., M, D, D) by interpolation (theta_c = phase_c + (w_k - w_c) t0)."""
         s = interpolate(self.orders, self.coefficients[transmon], np.asarray(theta2) - np.asarray(theta1))
-        p = frame_phases(int(round(np.sqrt(s.shape[-1]))), np.asarray(theta1)[..., None])
+        p = frame_phases(round(np.sqrt(s.shape[-1])), np.asarray(theta1)[..., None])
         return p[..., :, None] * s * p[..., None, :].conj()
 
 
