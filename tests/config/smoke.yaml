@@ -53,3 +53,8 @@ speed_map:
 optimal:                        # the exported optimal pulses (beyond): one cheap start per seed
   random_starts: 0
   max_iterations: 40
+chip:                           # simultaneous gates and RB (issue 15 part 3): few relative phases, a short joint optimisation
+  simultaneous:
+    relative_phases: 8
+    phase_points: 11
+    joint: {basis: 4, phases: 3, max_iterations: 10}
