@@ -60,7 +60,7 @@ class RBResult:
         return self.populations[transmon][..., 2:].sum(axis=-1)
 
 
-class _Run:
+class Run:
     """Frames, batches and the slot logic of one simulation."""
 
     def __init__(self, system: OpenSystem, sequences: dict[str, Sequences], pulses: dict[str, PulsePair],
@@ -71,7 +71,7 @@ class _Run:
         self.batch = {k: Batch(system, k, ground, n) for k in TRANSMONS}
         self.frame = {c: np.zeros(n) for c in sequences}
 
-    def copy(self) -> "_Run":
+    def copy(self) -> "Run":
         out = object.__new__(type(self))
         out.__dict__.update(self.__dict__)
         out.batch = {k: b.copy() for k, b in self.batch.items()}
@@ -115,9 +115,9 @@ def simulate_rb(system: OpenSystem, sequences: dict[str, Sequences], pulses: dic
     n_max = min(s.n_max for s in sequences.values())
     tg = pulses[order[0]].pi.tg_ns
     gap = tb_ns if len(order) == 1 else (tb_ns - tg) / 2
-    run = _Run(system, sequences, pulses, compensation or {}, n)
+    run = Run(system, sequences, pulses, compensation or {}, n)
 
-    def slot(r: _Run, role: str, k: int) -> None:
+    def slot(r: Run, role: str, k: int) -> None:
         for c in order:
             code, phase = slot_codes(sequences[c], role)
             r.gate(c, "pi" if role == "pauli" else "pi/2", code[:, k], phase[:, k])
@@ -132,7 +132,7 @@ def slot_codes(s: Sequences, role: str) -> tuple[np.ndarray, np.ndarray]:
             "recovery": (s.recovery_code, s.recovery_phase)}[role]
 
 
-def sweep(run: _Run, slot, n_points: np.ndarray, n_max: int, sequences: dict[str, Sequences]) -> RBResult:
+def sweep(run: Run, slot, n_points: np.ndarray, n_max: int, sequences: dict[str, Sequences]) -> RBResult:
     """Propagate the trunk P_0 H_1 P_1 ... with ``slot(run, role, k)`` and branch off each data point
     (recovery and last Pauli); populations of every transmon of ``run`` at the points."""
     points = sorted(int(p) for p in n_points)

@@ -30,7 +30,7 @@ from wahwah.control.gates import gate_errors, internal_leakages, virtual_z
 from wahwah.control.joint import optimise_joint
 from wahwah.control.optimal import SineSeries
 from wahwah.control.gateset import calibrate_spec, gate_from_row, gate_row, gate_specs
-from wahwah.experiments.rb import PulsePair, RBResult, _Run, data_points, simulate_rb, slot_codes, sweep
+from wahwah.experiments.rb import PulsePair, RBResult, Run, data_points, simulate_rb, slot_codes, sweep
 from wahwah.experiments.rb_sequences import PULSE, VIRTUAL_Z, Sequences, n_max_for
 from wahwah.physics.device import Device
 from wahwah.physics.engine import OpenSystem, gate_superops
@@ -160,7 +160,7 @@ def family_gates(system: OpenSystem, pair: tuple[str, str], pulses: dict, phase_
     return FamilyGates(singles, pairs)
 
 
-class _SimultaneousRun(_Run):
+class SimultaneousRun(Run):
     """RB slots in which both carriers play at once."""
 
     def __init__(self, system, sequences, gates: FamilyGates, compensation, n):
@@ -203,9 +203,9 @@ def simulate_simultaneous(system: OpenSystem, sequences: dict[str, Sequences], g
     """Simultaneous RB of both carriers of ``gates.pairs`` (sequences of equal count and n_max)."""
     n = next(iter(sequences.values())).n_sequences
     n_max = min(s.n_max for s in sequences.values())
-    run = _SimultaneousRun(system, sequences, gates, compensation or {}, n)
+    run = SimultaneousRun(system, sequences, gates, compensation or {}, n)
 
-    def slot(r: _SimultaneousRun, role: str, k: int) -> None:
+    def slot(r: SimultaneousRun, role: str, k: int) -> None:
         codes = {c: slot_codes(s, role) for c, s in sequences.items()}
         r.both("pi" if role == "pauli" else "pi/2", {c: v[0][:, k] for c, v in codes.items()},
                {c: v[1][:, k] for c, v in codes.items()})
