@@ -238,8 +238,20 @@ chip:                           # beyond the paper: N transmons on one feedline 
   bias_point: 1
   tg_ns: 16                     # gate time of every pulse of the stage
   # collision map and multi-spectator design
-  collisions: {}
-  design: {}
+  collisions:
+    window_MHz: 500.0           # transitions within |delta| <= this of a carrier are listed neighbours
+    endangered_P2: 1.0e-4       # endangered: DRAG's max_phi P2 of the spectator above this (the probe of Fig. S3)
+    thetas: [pi, pi/2]
+  design:
+    grid: {Am_min: -1.0, Am_max: 1.0, n_Am: 9, fm_min_MHz: 0.0, fm_max_MHz: 150.0, n_fm: 9}  # single-modulation search
+    optimiser_starts: 1         # Nelder-Mead starts (grid valleys) per single-spectator Wah-Wah
+    optimiser_max_evals: 60
+    multi_valleys: 2            # grid valleys per spectator in the multi-modulation seeds
+    multi_starts: 2             # Nelder-Mead starts of the multi-modulation Wah-Wah
+    multi_max_evals: 120
+    optimal_max_iterations: 60  # L-BFGS-B iterations of the multi-spectator optimal pulse (else `optimal`'s settings)
+    optimal_random_starts: 0
+    max_gate_error: 1.0e-3      # cap on the drive's own gate error; the recommendation: least max leakage within it
   # simultaneous gates and simultaneous RB
   simultaneous:
     pair: [qa, qb]              # driven at once

@@ -8,6 +8,7 @@ transitions, MHz for delta, A_theta and f_m; times in ns.
     wahwah design ... --family optimal --waveform OUT.csv         # optimal sine-series pulse, as played
     wahwah design ... --robust-MHz 2                              # also the worst case over delta +- 2 MHz
     wahwah speed-limit DEVICE.yaml --bias-point 1 --threshold 1e-3  # shortest t_g of DRAG, Wah-Wah, optimal
+    wahwah chip DEVICE.yaml --tg 16 [--csv OUT.csv]                 # collision map, multi-spectator designs
     wahwah check config/config.yaml [MORE.yaml ...]                # validate as the workflow does
     wahwah device DEVICE.yaml [--bias-point N]                     # frequencies, delta, couplings
 """
@@ -23,12 +24,13 @@ import pandas as pd
 
 from wahwah.config.configtools import ConfigError, deep_merge, file_setting, load_yaml, validate
 from wahwah.config.devicefile import load_device_file
-from wahwah.config.runconfig import table_key, validate_run_config
+from wahwah.config.runconfig import check_chip_design, table_key, validate_run_config
 from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.control.landscape import delta_offsets, grid_axes, landscape, make_panel
 from wahwah.control.optima import optimum_row, robust_optimum
 from wahwah.control.optimal import (REPORT_POINTS, optimise as optimise_optimal, peak_MHz, played, quality,
                                     waveform_table)
+from wahwah.experiments.chip import collision_map, multi_gains, settings_of
 from wahwah.control.speed_map import bound, bound_settings, check_bound, check_threshold, probe_settings, pulse_settings
 from wahwah.io import write_table
 from wahwah.physics.device import TRANSMONS, Device, resolve
@@ -355,6 +357,96 @@ def cmd_speed_limit(args) -> int:
     return 0
 
 
+# --- chip -------------------------------------------------------------------------------------
+
+
+def chip_settings(args) -> tuple[dict, Device]:
+    """(the stage's settings, :func:`wahwah.experiments.chip.settings_of`, resolved device) of a `chip` call: a
+    minimal run config with the --config files on top, schema-validated, chip.tg_ns and the bias point from the
+    command line, chip.design cross-checked; the device file checked as a device."""
+    files = list(args.config or [])
+    keys = {("chip", "tg_ns"): "--tg", ("chip", "bias_point"): "--bias-point", ("chip", "collisions", "thetas"): "--theta"}
+
+    def where(parts: list) -> str:
+        for key, option in keys.items():
+            if tuple(parts[: len(key)]) == key and getattr(args, option[2:].replace("-", "_")) is not None:
+                return f"command line ({option})"
+        return file_setting(parts, files, "<schema defaults>")
+
+    merged = _read_merged(files)
+    chip = merged.get("chip", {})
+    bias = args.bias_point if args.bias_point is not None else chip.get("bias_point", 1)
+    cfg = minimal_config(argparse.Namespace(device=args.device, bias_point=bias), files)
+    cfg["gate_times_ns"] = [args.tg]
+    collisions = {**chip.get("collisions", {}), **({"thetas": [args.theta]} if args.theta else {})}
+    cfg["chip"] = {**chip, "device": args.device, "bias_point": bias, "tg_ns": args.tg, "collisions": collisions}
+    run = validate(cfg, "config", "<schema defaults>", locate=where)
+    check_chip_design(run["chip"], lambda parts, message: _fail(where(parts), parts, message))
+    rate, K = run["pulses"]["sample_rate_GSps"], run["optimal"]["basis"]
+    samples = args.tg * rate
+    if abs(samples - round(samples)) > 1e-9 or K > round(samples):
+        raise ConfigError(f"command line (--tg): key 'chip.tg_ns': t_g = {args.tg:g} ns is {samples:g} samples at "
+                          f"pulses.sample_rate_GSps = {rate:g} (the optimal pulse is played there); allowed: a whole "
+                          f"number of samples >= optimal.basis = {K}")
+    raw = load_device_file(args.device, run["device_overrides"], where(["device_overrides"]))
+    return settings_of(run), resolve(raw, bias, args.device)
+
+
+def _fail(source: str, parts: list, message: str):
+    raise ConfigError(f"{source}: key '{'.'.join(map(str, parts))}': {message}")
+
+
+def cmd_chip(args) -> int:
+    """Collision map of a chip at one t_g: per drive the endangered neighbours and each design's leakage."""
+    try:
+        settings, device = chip_settings(args)
+    except ConfigError as exc:
+        print(f"invalid configuration: {exc}", file=sys.stderr)
+        return 1
+    coll = settings["collisions"]
+    print(f"{device.name}, bias point {device.bias_point}: t_g = {settings['tg_ns']:g} ns, "
+          f"{settings['numerics']['levels']} levels; endangered: DRAG's max_phi P2 > {coll['endangered_P2']:g}; "
+          f"neighbours within {coll['window_MHz']:g} MHz of a carrier")
+    start = time.perf_counter()
+    table, designs = collision_map(device, settings)
+    elapsed = time.perf_counter() - start
+    for drive in dict.fromkeys(table.drive):
+        print(f"drive {drive} (carrier {device.carrier_GHz(drive):.4f} GHz):")
+        near = table[(table.drive == drive) & (table.design == "drag") & (table.theta == coll["thetas"][0])]
+        for _, r in near.iterrows():
+            marks = [f"{t} {r[f'delta_{t}_MHz']:+.0f} MHz ({r[f'speed_limit_{t}_ns']:.1f} ns)"
+                     for t in ("01", "12") if r[f"in_window_{t}"]]
+            if marks:
+                print(f"  neighbour {r.spectator}: " + ", ".join(marks))
+        for theta in coll["thetas"]:
+            d = designs[(designs.drive == drive) & (designs.theta == theta)]
+            endangered = d.endangered.iloc[0]
+            print(f"  theta {theta}: endangered {endangered.replace('+', ', ') if endangered else 'none'}")
+            sel = table[(table.drive == drive) & (table.theta == theta)]
+            spectators = list(dict.fromkeys(sel.spectator))
+            print(f"    {'design':<22}{'gate error':>11}" + "".join(f"{'P2 ' + s:>10}" for s in spectators)
+                  + f"{'max spec. err':>14}")
+            for _, row in d.iterrows():
+                p2 = sel[sel.design == row.design].set_index("spectator").max_P2
+                print(f"    {row.design + (' *' if row.recommended else ''):<22}{row.gate_error:>11.2e}"
+                      + "".join(f"{p2[s]:>10.2e}" for s in spectators) + f"{row.max_spectator_error:>14.2e}")
+    gains = multi_gains(designs)
+    for _, g in gains.iterrows():
+        print(f"drive {g.drive}, theta {g.theta} (endangered {g.endangered.replace('+', ', ')}): max over every "
+              "spectator of max_phi P2: "
+              f"Wah-Wah for the worst ({g.worst_neighbour}) {g.max_P2_worst_neighbour_wahwah:.2e}, multi-modulation "
+              f"{g.max_P2_multi_wahwah:.2e} (gain {g.gain_multi_wahwah:.3g}), optimal {g.max_P2_optimal:.2e} "
+              f"(gain {g.gain_optimal:.3g})")
+    print(f"* recommended: least max over spectators of max_phi P2 among designs with own gate error <= "
+          f"{settings['design']['max_gate_error']:g}; {elapsed:.1f} s")
+    if args.csv:
+        write_table(args.csv, table, {"device": args.device, "device_name": device.name, "bias_point":
+                                      device.bias_point, **{k: v for k, v in settings.items()},
+                                      "config": list(args.config or [])})
+        print(f"  wrote {args.csv}")
+    return 0
+
+
 # --- parser -----------------------------------------------------------------------------------
 
 
@@ -435,6 +527,25 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run config file(s) whose beyond.bound, speed_map, landscape, optimal, pulses and numerics "
                         "to use; repeat to deep-merge several (later wins)")
     p.set_defaults(func=cmd_speed_limit)
+
+    p = sub.add_parser(
+        "chip",
+        help="collision map of a chip of N transmons: per drive the endangered neighbours, each design's leakage",
+        description="For every drive (carrier = its transmon's f01) and every other transmon: the spectator's "
+                    "transitions near the carrier (delta, speed limit 2pi/|delta|), and for DRAG, the Wah-Wah "
+                    "designed for each endangered spectator alone, the multi-modulation Wah-Wah and the optimal "
+                    "pulse designed for all endangered spectators together: the max over phi of each spectator's "
+                    "P2 (the Fig. S3 probe), its qubit error, the drive's gate error, and the recommended design. "
+                    "Settings: the run-config schema defaults (chip.collisions, chip.design, landscape, pulses, "
+                    "numerics, optimal), unless --config gives others.")
+    p.add_argument("device", metavar="DEVICE.yaml", help="the chip's device file (any number >= 2 of transmons)")
+    p.add_argument("--tg", type=float, required=True, metavar="NS", help="gate time t_g (ns) of every pulse")
+    p.add_argument("--bias-point", type=int, default=None, metavar="N", help="bias point (default: chip.bias_point)")
+    p.add_argument("--theta", choices=list(THETAS), default=None, help="only this angle (default: chip.collisions.thetas)")
+    p.add_argument("--config", action="append", metavar="CONFIG.yaml",
+                   help="run config file(s) to take the settings from; repeat to deep-merge several (later wins)")
+    p.add_argument("--csv", metavar="OUT.csv", help="write the collision table (results/chip/collisions.csv's columns)")
+    p.set_defaults(func=cmd_chip)
 
     p = sub.add_parser(
         "check",

@@ -161,4 +161,16 @@ def check_chip(cfg: dict, fail) -> dict:
     for i, k in enumerate(chip["simultaneous"]["pair"]):
         if k not in names:
             fail(["chip", "simultaneous", "pair", i], f"no transmon {k!r} in {chip['device']}; allowed: {names}")
+    check_chip_design(chip, fail)
     return device
+
+
+def check_chip_design(chip: dict, fail) -> None:
+    """Cross-checks of chip.design the schema cannot make: a grid with A_m = 0 inside, f_m range not empty."""
+    grid = chip["design"]["grid"]
+    for key, bad in (("Am_min", grid["Am_min"] > 0), ("Am_max", grid["Am_max"] < 0 or grid["Am_max"] <= grid["Am_min"])):
+        if bad:
+            fail(["chip", "design", "grid", key], f"the A_m range [{grid['Am_min']}, {grid['Am_max']}] must contain "
+                 "0 (DRAG) and be non-empty")
+    if grid["fm_max_MHz"] <= grid["fm_min_MHz"]:
+        fail(["chip", "design", "grid", "fm_max_MHz"], f"must exceed fm_min_MHz = {grid['fm_min_MHz']}")

@@ -74,12 +74,17 @@ class Panel:
         return 2 * np.pi * np.arange(self.n_phases) / self.n_phases
 
 
-def make_panel(device: Device, tg_ns: float, theta: str, pulses: dict, numerics: dict, settings: dict) -> Panel:
-    """Panel of ``device`` at gate time ``tg_ns`` and angle ``theta`` ('pi' or 'pi/2')."""
+def make_panel(device: Device, tg_ns: float, theta: str, pulses: dict, numerics: dict, settings: dict,
+               drive: str = "qa", spectator: str = "qb") -> Panel:
+    """Panel of ``device`` at gate time ``tg_ns`` and angle ``theta`` ('pi' or 'pi/2').
+
+    op_a: transmon ``drive`` under its own carrier (the gate); op_b: ``spectator`` under the same carrier (the
+    probe, started in (|0> + i|1>)/sqrt2). The defaults are the paper's pair: Q_a driving, Q_b the spectator.
+    """
     levels = numerics["levels"]
     return Panel(
-        op_a=driven_transmon(device, "qa", "qa", levels), op_b=driven_transmon(device, "qb", "qa", levels),
-        lambda1=float(device.lambdas("qa", "qa", levels)[0]), tg_ns=float(tg_ns), theta=THETAS[theta],
+        op_a=driven_transmon(device, drive, drive, levels), op_b=driven_transmon(device, spectator, drive, levels),
+        lambda1=float(device.lambdas(drive, drive, levels)[0]), tg_ns=float(tg_ns), theta=THETAS[theta],
         sigma_ns=pulses["sigma_over_tg"] * float(tg_ns), edge_offset=pulses["edge_offset"],
         dt_ns=numerics["dt_ns"], n_pulses=settings["n_pulses"], buffer_ns=settings["buffer_ns"],
         n_phases=settings["n_phases"], max_gate_error=settings["max_gate_error"],

@@ -194,6 +194,8 @@ class Objective:
     """The objective of :mod:`wahwah.control.optimal` over x = c / A_max (2K,), with its exact gradient.
 
     ``offsets_MHz``: the delta offsets (MHz) of the leakage term (one smooth max over them and the phases).
+    ``spectators``: further panels (the same drive, other spectators ``op_b``) whose trains join that smooth max:
+    a pulse designed for several spectators' leakage together.
     """
 
     panel: Panel
@@ -203,9 +205,10 @@ class Objective:
     power: float
     rate_GSps: float | None
     offsets_MHz: tuple = (0.0,)
+    spectators: tuple = ()
 
     def __post_init__(self):
-        self._panels_b = [shifted_panel(self.panel, o) for o in self.offsets_MHz]
+        self._panels_b = [shifted_panel(p, o) for p in (self.panel, *self.spectators) for o in self.offsets_MHz]
         _, self._at, self.h = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
         s = sine_basis(self.panel.tg_ns, self.K, self._at)  # (K, 2, n)
         # exponent coefficients (2n, K), time order: first (A2, A1) then second (A1, A2) exponential of each step
@@ -268,17 +271,20 @@ class OptimalPulse:
     waveform: pd.DataFrame  # its samples (sampled_waveform columns), from which the numbers are computed
 
 
-def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=None) -> OptimalPulse:
+def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=None,
+             spectators: tuple = ()) -> OptimalPulse:
     """Multi-start L-BFGS-B of the objective from ``seeds`` ({name: (Shape, amplitude rad/ns)}, projected onto
     the basis) and ``settings['random_starts']`` seeded random perturbations of the first seed.
 
     ``settings``: the config's ``optimal`` section (basis, max_amplitude_MHz, leakage_weight,
     smooth_max_power, random_starts, max_iterations, seed, robust_MHz, robust_points). Every start's
-    numbers are those of its samples at ``rate_GSps`` as played.
+    numbers are those of its samples at ``rate_GSps`` as played (on ``panel``'s spectator; ``spectators``: further
+    panels in the objective, :class:`Objective`).
     """
     offsets = tuple(delta_offsets(settings["robust_MHz"], settings["robust_points"]))
     objective = Objective(panel, settings["basis"], settings["max_amplitude_MHz"] / MHZ_PER_RAD_NS,
-                          settings["leakage_weight"], settings["smooth_max_power"], rate_GSps, offsets)
+                          settings["leakage_weight"], settings["smooth_max_power"], rate_GSps, offsets,
+                          tuple(spectators))
     starts = {name: objective.project(shape, amplitude) for name, (shape, amplitude) in seeds.items()}
     rng = np.random.default_rng(settings["seed"])
     first = next(iter(starts.values()))

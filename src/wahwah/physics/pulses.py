@@ -17,8 +17,43 @@ THETAS = {"pi": np.pi, "pi/2": np.pi / 2}
 MHZ_PER_RAD_NS = 1e3 / (2 * np.pi)  # Omega / 2pi in MHz per rad/ns
 
 
+def modulated_gaussian(t: np.ndarray, tg_ns: float, sigma_ns: float, edge_offset: bool, modulations,
+                       beta_ns: float) -> tuple[np.ndarray, np.ndarray]:
+    """(Omega_I, Omega_Q) for A = 1 at times t (ns): g(t) [1 - sum_j A_j cos(w_j (t - tg/2))] and beta times its
+    derivative; ``modulations``: pairs (A_j, w_j in rad/ns); zero outside [0, tg]."""
+    t = np.asarray(t, dtype=float)
+    x = t - 0.5 * tg_ns
+    s2 = sigma_ns**2
+    g = np.exp(-(x**2) / (2 * s2))
+    g0 = np.exp(-((0.5 * tg_ns) ** 2) / (2 * s2)) if edge_offset else 0.0
+    m, dm = 1.0, 0.0
+    for am, wm in modulations:
+        m = m - am * np.cos(wm * x)
+        dm = dm + am * wm * np.sin(wm * x)
+    inside = (t >= 0.0) & (t <= tg_ns)
+    omega_i = np.where(inside, (g - g0) * m, 0.0)
+    d_omega_i = np.where(inside, -x / s2 * g * m + (g - g0) * dm, 0.0)
+    return omega_i, beta_ns * d_omega_i
+
+
+class _Gaussian:
+    """What Shape and MultiShape share: width, beta, in-phase area (fields tg_ns, sigma_ns, beta_ns)."""
+
+    @property
+    def sigma(self) -> float:
+        return self.tg_ns / 4.0 if self.sigma_ns is None else self.sigma_ns
+
+    def with_beta(self, beta_ns: float):
+        return replace(self, beta_ns=beta_ns)
+
+    def area(self) -> float:
+        """Integral of the unit in-phase envelope over [0, tg], ns."""
+        return quad(lambda t: float(self.unit_envelopes(np.array([t]))[0][0]), 0.0, self.tg_ns,
+                    limit=200, epsabs=1e-13, epsrel=1e-12)[0]
+
+
 @dataclass(frozen=True)
-class Shape:
+class Shape(_Gaussian):
     """Envelope shape without amplitude: gate time, width, sideband modulation, DRAG beta.
 
     sigma_ns None means tg/4. edge_offset subtracts the Gaussian's value at t = 0.
@@ -32,35 +67,33 @@ class Shape:
     edge_offset: bool = False
 
     @property
-    def sigma(self) -> float:
-        return self.tg_ns / 4.0 if self.sigma_ns is None else self.sigma_ns
-
-    @property
     def wm(self) -> float:
         """Modulation angular frequency, rad/ns."""
         return 2.0 * np.pi * self.fm_MHz * 1e-3
 
-    def with_beta(self, beta_ns: float) -> "Shape":
-        return replace(self, beta_ns=beta_ns)
+    def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(Omega_I, Omega_Q) for A = 1 at times t (ns); zero outside [0, tg]."""
+        return modulated_gaussian(t, self.tg_ns, self.sigma, self.edge_offset, [(self.Am, self.wm)], self.beta_ns)
+
+
+@dataclass(frozen=True)
+class MultiShape(_Gaussian):
+    """A Wah-Wah shape with one modulation per protected spectator (beyond the paper):
+
+    Omega_I = A g(t) [1 - sum_j A_m,j cos(2 pi f_m,j (t - tg/2))], Omega_Q = beta dOmega_I/dt. ``modulations``:
+    pairs (A_m,j, f_m,j in MHz). One modulation is :class:`Shape`; none is DRAG.
+    """
+
+    tg_ns: float
+    modulations: tuple = ()
+    beta_ns: float = 0.0
+    sigma_ns: float | None = None
+    edge_offset: bool = False
 
     def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(Omega_I, Omega_Q) for A = 1 at times t (ns); zero outside [0, tg]."""
-        t = np.asarray(t, dtype=float)
-        x = t - 0.5 * self.tg_ns
-        s2 = self.sigma**2
-        g = np.exp(-(x**2) / (2 * s2))
-        g0 = np.exp(-((0.5 * self.tg_ns) ** 2) / (2 * s2)) if self.edge_offset else 0.0
-        m = 1.0 - self.Am * np.cos(self.wm * x)
-        dm = self.Am * self.wm * np.sin(self.wm * x)
-        inside = (t >= 0.0) & (t <= self.tg_ns)
-        omega_i = np.where(inside, (g - g0) * m, 0.0)
-        d_omega_i = np.where(inside, -x / s2 * g * m + (g - g0) * dm, 0.0)
-        return omega_i, self.beta_ns * d_omega_i
-
-    def area(self) -> float:
-        """Integral of the unit in-phase envelope over [0, tg], ns."""
-        return quad(lambda t: float(self.unit_envelopes(np.array([t]))[0][0]), 0.0, self.tg_ns,
-                    limit=200, epsabs=1e-13, epsrel=1e-12)[0]
+        mods = [(float(a), 2.0 * np.pi * float(f) * 1e-3) for a, f in self.modulations]
+        return modulated_gaussian(t, self.tg_ns, self.sigma, self.edge_offset, mods, self.beta_ns)
 
 
 def area_amplitude(shape: Shape, theta: float, lambda1: float) -> float:

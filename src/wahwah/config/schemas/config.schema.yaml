@@ -520,12 +520,43 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        properties: {}
+        description: the collision map of every drive and spectator (results/chip/collisions.csv)
+        properties:
+          window_MHz: {$ref: "#/$defs/positive", default: 500.0, description: "a spectator's 0-1 or 1-2 transition within this distance |delta| (MHz) of a drive's carrier is a listed neighbour (every spectator is evaluated either way)"}
+          endangered_P2: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4, description: "a spectator is endangered by a drive where DRAG's max over phi of its final P2 (the landscape probe) exceeds this; the designs protect the endangered spectators"}
+          thetas:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {$ref: "#/$defs/theta"}
+            default: [pi, pi/2]
+            description: rotation angles of the drives' pulses
       design:
         type: object
         additionalProperties: false
         default: {}
-        properties: {}
+        description: pulses that protect the endangered spectators (control/chip.py)
+        properties:
+          grid:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: coarse (A_m, f_m) grid of each drive's single-modulation Wah-Wah search (calibrated once per drive and theta)
+            properties:
+              Am_min: {type: number, default: -1.0}
+              Am_max: {type: number, default: 1.0}
+              n_Am: {type: integer, minimum: 3, default: 9}
+              fm_min_MHz: {type: number, minimum: 0, default: 0.0}
+              fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 150.0}
+              n_fm: {type: integer, minimum: 2, default: 9}
+          optimiser_starts: {type: integer, minimum: 1, default: 1, description: grid valleys refined by Nelder-Mead per single-spectator Wah-Wah}
+          optimiser_max_evals: {type: integer, minimum: 1, default: 60, description: objective evaluations per start of the single-spectator search}
+          multi_valleys: {type: integer, minimum: 1, default: 2, description: "grid valleys per spectator combined (with its optimum) into the multi-modulation seeds: (multi_valleys + 1)^n"}
+          multi_starts: {type: integer, minimum: 1, default: 2, description: best seeds refined by Nelder-Mead in the multi-modulation search}
+          multi_max_evals: {type: integer, minimum: 1, default: 120, description: objective evaluations per start of the multi-modulation search}
+          optimal_max_iterations: {type: integer, minimum: 1, default: 60, description: L-BFGS-B iterations per start of the multi-spectator optimal pulse (the rest of its settings are `optimal`'s)}
+          optimal_random_starts: {type: integer, minimum: 0, default: 0, description: seeded random starts of the optimal pulse beside the DRAG and Wah-Wah designs}
+          max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3, description: "cap on the drive's own gate error (up to a virtual Z) of every Wah-Wah design; the recommended design is the one of least max over spectators of max_phi P2 among those within it"}
       # --- simultaneous gates and simultaneous RB (experiments/simultaneous.py) ---
       simultaneous:
         type: object
