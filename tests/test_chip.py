@@ -3,15 +3,16 @@
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import yaml
 
 from wahwah.cli import main
 from wahwah.config.configtools import validate
 from wahwah.control import chip
-from wahwah.control.landscape import grid_axes, landscape, make_panel, point
+from wahwah.control.landscape import landscape, make_panel, point
 from wahwah.control.optimal import Objective
-from wahwah.control.speed_map import detuned, probe_settings, pulse_settings
+from wahwah.control.speed_map import detuned
 from wahwah.experiments.chip import collision_map, multi_gains, settings_of
 from wahwah.physics.device import load_device
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, MultiShape, Shape
@@ -196,10 +197,8 @@ def test_cli_smoke_reduced(tmp_path, capsys):
     out = tmp_path / "collisions.csv"
     assert main(["chip", PAPER, "--tg", "16", "--config", cfg, "--csv", str(out)]) == 0
     text = capsys.readouterr().out
-    assert "drive qa" in text and "endangered qb" in text and "neighbour qb: 01 +403 MHz (2.5 ns), 12 +57 MHz (17.5 ns)" in text
-    assert "12 +57 MHz (17.5 ns)" in text and "*" in text
-    import pandas as pd
-
+    assert "drive qa" in text and "endangered qb" in text and "*" in text
+    assert "neighbour qb: 01 +403 MHz (2.5 ns), 12 +57 MHz (17.5 ns)" in text
     table = pd.read_csv(out)
     assert {"drive", "spectator", "design", "max_P2", "induced_phase_deg", "gate_error"} <= set(table.columns)
     assert table.recommended.any()

@@ -365,7 +365,8 @@ def chip_settings(args) -> tuple[dict, Device]:
     minimal run config with the --config files on top, schema-validated, chip.tg_ns and the bias point from the
     command line, chip.design cross-checked; the device file checked as a device."""
     files = list(args.config or [])
-    keys = {("chip", "tg_ns"): "--tg", ("chip", "bias_point"): "--bias-point", ("chip", "collisions", "thetas"): "--theta"}
+    keys = {("chip", "tg_ns"): "--tg", ("chip", "bias_point"): "--bias-point",
+            ("chip", "collisions", "thetas"): "--theta"}
 
     def where(parts: list) -> str:
         for key, option in keys.items():
@@ -388,8 +389,7 @@ def chip_settings(args) -> tuple[dict, Device]:
         raise ConfigError(f"command line (--tg): key 'chip.tg_ns': t_g = {args.tg:g} ns is {samples:g} samples at "
                           f"pulses.sample_rate_GSps = {rate:g} (the optimal pulse is played there); allowed: a whole "
                           f"number of samples >= optimal.basis = {K}")
-    raw = load_device_file(args.device, run["device_overrides"], where(["device_overrides"]))
-    return settings_of(run), resolve(raw, bias, args.device)
+    return settings_of(run), resolve(load_device_file(args.device), bias, args.device)  # as the workflow: no overrides
 
 
 def _fail(source: str, parts: list, message: str):
@@ -541,7 +541,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("device", metavar="DEVICE.yaml", help="the chip's device file (any number >= 2 of transmons)")
     p.add_argument("--tg", type=float, required=True, metavar="NS", help="gate time t_g (ns) of every pulse")
     p.add_argument("--bias-point", type=int, default=None, metavar="N", help="bias point (default: chip.bias_point)")
-    p.add_argument("--theta", choices=list(THETAS), default=None, help="only this angle (default: chip.collisions.thetas)")
+    p.add_argument("--theta", choices=list(THETAS), default=None,
+                   help="only this angle (default: chip.collisions.thetas)")
     p.add_argument("--config", action="append", metavar="CONFIG.yaml",
                    help="run config file(s) to take the settings from; repeat to deep-merge several (later wins)")
     p.add_argument("--csv", metavar="OUT.csv", help="write the collision table (results/chip/collisions.csv's columns)")

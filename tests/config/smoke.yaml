@@ -53,3 +53,13 @@ speed_map:
 optimal:                        # the exported optimal pulses (beyond): one cheap start per seed
   random_starts: 0
   max_iterations: 40
+chip:                           # collision map and multi-spectator design (chip-map part): one theta, tiny searches
+  collisions:
+    thetas: [pi]
+  design:
+    grid: {n_Am: 5, n_fm: 5}
+    optimiser_max_evals: 15
+    multi_valleys: 1
+    multi_starts: 1
+    multi_max_evals: 30
+    optimal_max_iterations: 5

@@ -184,6 +184,19 @@ figures:
       optimal sine-series pulse played through the AWG's zero-order hold with a peak Ω/2π ≤ {qsl_bound} MHz
       (green); dotted: 2π/δ; triangles: none meets up to {qsl_tg_max} ns. Optional (beyond.enabled).
 
+  chip_map:
+    shows: a chip's frequency plan, its collisions, leakage per drive and spectator for each pulse family
+    caption: >-
+      Beyond the paper: a chip of N transmons on one feedline (chip.device, hypothetical but for Q_a and Q_b),
+      every pulse at chip.tg_ns and the first angle of chip.collisions.thetas. Left: each transmon's 0-1 (solid)
+      and 1-2 (dashed) transition and each drive's carrier (triangle); red arrows from a carrier to the
+      transition nearest it of each endangered spectator (DRAG's max_φ P2 above chip.collisions.endangered_P2),
+      labelled δ/2π; dotted: other transitions within chip.collisions.window_MHz. Right: max_φ P2 of each
+      spectator (the Fig. S3 probe: four pulses, spectator in (\|0⟩ + i\|1⟩)/√2) under each drive, for DRAG,
+      the single-modulation Wah-Wah designed for the drive's worst neighbour alone, the Wah-Wah with one
+      modulation per endangered spectator and the optimal sine-series pulse, both designed against every
+      spectator's leakage at once; boxed: endangered.
+
   rb_decays:
     shows: fidelity decays behind Fig. 3 and their fits
     caption: >-

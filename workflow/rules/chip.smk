@@ -7,8 +7,83 @@ CHIP_TARGETS = []  # each part below adds what the target builds
 
 
 # --- collision map and multi-spectator design ------------------------------------------------
+# One job per drive (its designs and their leakage on every spectator, control/chip.py), then the
+# tables (collisions, designs, multi-spectator gains) and figure chip_map (config/README.md, "Chips
+# of N transmons"). Settings: chip.collisions, chip.design, and the landscape probe, pulses, numerics
+# and optimal sections (experiments.chip.settings_of).
+from wahwah.config.devicefile import load_device_file
+from wahwah.experiments.chip import settings_of as chip_settings_of
+
+CHIP_SETTINGS = chip_settings_of(RUN)
+CHIP_DRIVES = [k for k in load_device_file(CHIP["device"])["drives"]]
+CHIP_TARGETS += [
+    "results/chip/collisions.csv",
+    "results/chip/designs.csv",
+    "results/chip/multi_spectator.csv",
+    *expand("results/figures/chip_map.{ext}", ext=["pdf", "png", "csv"]),
+]
 
 
+rule chip_collisions_drive:
+    input:
+        device=CHIP["device"],
+        code=src("experiments/chip"),
+    output:
+        table="results/chip/drives/{drive}.csv",
+        designs="results/chip/drives/{drive}_designs.csv",
+    wildcard_constraints:
+        drive="|".join(CHIP_DRIVES),
+    params:
+        device=CHIP["device"],
+        bias_point=CHIP["bias_point"],
+        settings=CHIP_SETTINGS,
+    log:
+        "results/logs/chip/collisions_{drive}.log",
+    benchmark:
+        "results/benchmarks/chip_collisions_{drive}.tsv"
+    script:
+        "../scripts/chip_collisions.py"
+
+
+rule chip_collisions:
+    input:
+        tables=expand("results/chip/drives/{drive}.csv", drive=CHIP_DRIVES),
+        designs=expand("results/chip/drives/{drive}_designs.csv", drive=CHIP_DRIVES),
+        code=src("experiments/chip"),
+    output:
+        table="results/chip/collisions.csv",
+        designs="results/chip/designs.csv",
+        gains="results/chip/multi_spectator.csv",
+    log:
+        "results/logs/chip/collisions.log",
+    benchmark:
+        "results/benchmarks/chip_collisions.tsv"
+    script:
+        "../scripts/chip_tables.py"
+
+
+rule fig_chip_map:
+    input:
+        table="results/chip/collisions.csv",
+        code=src("figures/chip_map"),
+    output:
+        pdf="results/figures/chip_map.pdf",
+        png="results/figures/chip_map.png",
+        csv="results/figures/chip_map.csv",
+    params:
+        theta=CHIP_SETTINGS["collisions"]["thetas"][0],
+        endangered_P2=CHIP_SETTINGS["collisions"]["endangered_P2"],
+    log:
+        "results/logs/chip/fig_chip_map.log",
+    benchmark:
+        "results/benchmarks/fig_chip_map.tsv"
+    script:
+        "../scripts/fig_chip_map.py"
+
+
+localrules:
+    chip_collisions,
+    fig_chip_map,
 
 
 # --- simultaneous gates and simultaneous RB --------------------------------------------------

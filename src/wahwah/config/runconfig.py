@@ -168,7 +168,8 @@ def check_chip(cfg: dict, fail) -> dict:
 def check_chip_design(chip: dict, fail) -> None:
     """Cross-checks of chip.design the schema cannot make: a grid with A_m = 0 inside, f_m range not empty."""
     grid = chip["design"]["grid"]
-    for key, bad in (("Am_min", grid["Am_min"] > 0), ("Am_max", grid["Am_max"] < 0 or grid["Am_max"] <= grid["Am_min"])):
+    empty = grid["Am_max"] < 0 or grid["Am_max"] <= grid["Am_min"]
+    for key, bad in (("Am_min", grid["Am_min"] > 0), ("Am_max", empty)):
         if bad:
             fail(["chip", "design", "grid", key], f"the A_m range [{grid['Am_min']}, {grid['Am_max']}] must contain "
                  "0 (DRAG) and be non-empty")

@@ -16,7 +16,8 @@ DRAG's exceeds ``endangered_P2``. Per (drive, theta) the designs (:data:`FAMILIE
   every point; seeded from each endangered spectator's single optimum, the others' amplitudes 0,
   and from combinations of their grid valleys);
 * ``optimal``: the sine-series basis (:mod:`wahwah.control.optimal`) with every spectator's train
-  in one smooth max (the endangered first), as played at the AWG clock.
+  in one smooth max (the endangered first), as played at the AWG clock, started from DRAG and
+  from the Wah-Wah design of least max leakage over every spectator.
 
 Both multi-spectator designs watch the spectators that are not endangered too, so that
 protecting one neighbour does not push another's leakage up (a single-spectator design
@@ -104,8 +105,8 @@ def spectator_numbers(panel: Panel, design: Design) -> dict:
 
 
 def calibrate_shape(panel: Panel, shape, x0: float = 1.0, beta0: float | None = None) -> dict:
-    """A_theta and beta of ``shape`` (beta ignored) on the drive's gate: :func:`wahwah.control.landscape.calibrate_stack`
-    from x0 = A / A_est (A_est area-preserving) and beta0 (default the panel's beta_start_ns).
+    """A_theta and beta of ``shape`` (its beta ignored) on the drive's gate by
+    :func:`wahwah.control.landscape.calibrate_stack` from x0 = A / A_est (A_est area-preserving) and beta0 (default the panel's beta_start_ns).
 
     Returns amplitude (rad/ns), x, beta_ns, gate_error, valid (angle within tolerance, gate error within the
     panel's cap, positive area).
@@ -321,7 +322,8 @@ def design_drive(device: Device, drive: str, theta: str, tg_ns: float, pulses: d
             designs.append(multi)
         opt = {**optimal, "max_iterations": design["optimal_max_iterations"],
                "random_starts": design["optimal_random_starts"]}
-        designs.append(optimal_design(named, designs, opt, rate_GSps, pans))
+        best = min(designs[1:], key=lambda d: max(spectator_numbers(p, d)["max_P2"] for p in pans.values()))
+        designs.append(optimal_design(named, [drag, best], opt, rate_GSps, pans))  # from DRAG and the best Wah-Wah
     if log:
         log(f"drive {drive}, theta {theta}: endangered {endangered or '-'}; {len(designs)} designs")
     return DriveDesigns(drive, theta, pans, designs, drag_p2, endangered, info)

@@ -23,9 +23,9 @@ from wahwah.control.speed_map import probe_settings, pulse_settings
 from wahwah.experiments.observables import induced_phase_rad
 from wahwah.physics.device import Device
 
-COLUMNS = ("drive", "spectator", "theta", "design", "family", "designed_for", "delta_01_MHz", "delta_12_MHz",
-           "speed_limit_01_ns", "speed_limit_12_ns", "in_window_01", "in_window_12", "endangered", "max_P2",
-           "phase_of_max_rad", "spectator_error", "induced_phase_deg", "gate_error", "recommended")
+COLUMNS = ("drive", "carrier_GHz", "spectator", "theta", "design", "family", "designed_for", "delta_01_MHz",
+           "delta_12_MHz", "speed_limit_01_ns", "speed_limit_12_ns", "in_window_01", "in_window_12", "endangered",
+           "max_P2", "phase_of_max_rad", "spectator_error", "induced_phase_deg", "gate_error", "recommended")
 
 
 def settings_of(run: dict) -> dict:
@@ -49,8 +49,9 @@ def drive_rows(device: Device, dd: DriveDesigns, window_MHz: float, max_gate_err
         for s, panel in dd.panels.items():
             n = spectator_numbers(panel, design)
             tr = {t["transition"]: t for t in transitions(device, dd.drive, s, window_MHz)}
-            rows.append({"drive": dd.drive, "spectator": s, "theta": dd.theta, "design": label(design),
-                         "family": design.family, "designed_for": "+".join(design.designed_for),
+            rows.append({"drive": dd.drive, "carrier_GHz": device.carrier_GHz(dd.drive), "spectator": s,
+                         "theta": dd.theta, "design": label(design), "family": design.family,
+                         "designed_for": "+".join(design.designed_for),
                          **{f"{k}_{t}{u}": tr[t][k + u] for t in tr for k, u in (("delta", "_MHz"),
                                                                                  ("speed_limit", "_ns"))},
                          **{f"in_window_{t}": tr[t]["in_window"] for t in tr},
