@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import qutip
 import yaml
 
 from wahwah.cli import main
@@ -15,6 +16,7 @@ from wahwah.control.optimal import Objective
 from wahwah.control.speed_map import detuned
 from wahwah.experiments.chip import collision_map, multi_gains, settings_of
 from wahwah.physics.device import load_device
+from wahwah.physics.propagate import reference_propagator
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, MultiShape, Shape
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -120,6 +122,20 @@ def test_generic_calibration_equals_the_landscape_point():
     assert cal["gate_error"] == pytest.approx(ref["gate_error"], rel=1e-4, abs=1e-12)
 
 
+def test_spectator_under_a_foreign_carrier_matches_qutip():
+    """Drive qc's two-modulation pulse on spectator qd (its 1-2 transition +70 MHz from qc's carrier): the fast
+    propagator of the designs equals QuTiP's adaptive integration of the same Hamiltonian."""
+    dev = load_device(EXAMPLE, 1)
+    pan = chip.panels(dev, "qc", 16.0, "pi", SETTINGS["pulses"], SETTINGS["numerics"], SETTINGS["probe"])["qd"]
+    shape = MultiShape(16.0, ((0.3, 60.0), (-0.2, 95.0)), 0.35, pan.sigma_ns, pan.edge_offset)
+    design = chip.Design("wahwah_multi", ("qd", "qa"), shape, 0.2, 0.0)
+    fast = chip.unitary(pan.op_b, design, 16.0, pan.dt_ns)
+    op = pan.op_b
+    slow = reference_propagator(qutip.Qobj(op.h0), qutip.Qobj(op.hx), qutip.Qobj(op.hy), shape, 0.2)
+    np.testing.assert_allclose(fast, slow, atol=1e-7)
+    assert np.abs(fast[2, 1]) ** 2 > 1e-4  # the pulse does drive the collision
+
+
 def test_far_detuned_spectator_is_endangered_by_nobody():
     """Q_b's 1-2 transition 1.5 GHz above Q_a's carrier: nobody is endangered, only DRAG is made. What is left
     of P2 comes from the envelope's steps at the edges (no edge offset): it falls as 1 / delta^2."""
@@ -202,3 +218,22 @@ def test_cli_smoke_reduced(tmp_path, capsys):
     table = pd.read_csv(out)
     assert {"drive", "spectator", "design", "max_P2", "induced_phase_deg", "gate_error"} <= set(table.columns)
     assert table.recommended.any()
+
+
+def test_recommendation_rule():
+    scores = {"drag": 0.3, "wahwah[qb]": 1e-6, "optimal[qb]": 1e-8}
+    errors = {"drag": 2e-4, "wahwah[qb]": 5e-4, "optimal[qb]": 2e-3}
+    assert chip.recommend(scores, errors, 1e-3) == "wahwah[qb]"  # optimal leaks least but misses the cap
+    assert chip.recommend(scores, errors, 1e-2) == "optimal[qb]"
+    assert chip.recommend(scores, errors, 1e-5) == "drag"  # none meets the cap: least gate error
+
+
+def test_run_config_refuses_a_design_grid_without_drag(tmp_path):
+    from wahwah.config.configtools import ConfigError, deep_merge
+    from wahwah.config.runconfig import validate_run_config
+
+    base = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    bad = write(tmp_path / "bad.yaml", {"chip": {"design": {"grid": {"Am_min": 0.1}}}})
+    cfg = deep_merge(base, yaml.safe_load(Path(bad).read_text()))
+    with pytest.raises(ConfigError, match=r"bad\.yaml.*chip\.design\.grid\.Am_min"):
+        validate_run_config(cfg, [str(ROOT / "config" / "config.yaml"), bad])

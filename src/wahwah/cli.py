@@ -430,6 +430,10 @@ def cmd_chip(args) -> int:
                 p2 = sel[sel.design == row.design].set_index("spectator").max_P2
                 print(f"    {row.design + (' *' if row.recommended else ''):<22}{row.gate_error:>11.2e}"
                       + "".join(f"{p2[s]:>10.2e}" for s in spectators) + f"{row.max_spectator_error:>14.2e}")
+            best = d[d.recommended].iloc[0]
+            if best.max_spectator_error > settings["design"]["max_gate_error"]:
+                print(f"    note: {best.design} leaves a spectator qubit error of {best.max_spectator_error:.1e} per "
+                      "pulse (not in the designs' objectives)")
     gains = multi_gains(designs)
     for _, g in gains.iterrows():
         print(f"drive {g.drive}, theta {g.theta} (endangered {g.endangered.replace('+', ', ')}): max over every "

@@ -39,7 +39,8 @@ from wahwah.control.landscape import (Panel, calibrate_stack, drag_seed, envelop
                                       landscape, leakage, make_panel, optimise, point, train_leakage, valleys)
 from wahwah.control.optimal import node_grid, optimise as optimise_optimal, played
 from wahwah.physics.device import Device
-from wahwah.physics.pulses import MHZ_PER_RAD_NS, MultiShape
+from wahwah.physics.propagate import node_times
+from wahwah.physics.pulses import MHZ_PER_RAD_NS, MultiShape, has_area
 
 FAMILIES = ("drag", "wahwah", "wahwah_multi", "optimal")
 TRANSITIONS = ("01", "12")
@@ -106,16 +107,17 @@ def spectator_numbers(panel: Panel, design: Design) -> dict:
 
 def calibrate_shape(panel: Panel, shape, x0: float = 1.0, beta0: float | None = None) -> dict:
     """A_theta and beta of ``shape`` (its beta ignored) on the drive's gate by
-    :func:`wahwah.control.landscape.calibrate_stack` from x0 = A / A_est (A_est area-preserving) and beta0 (default the panel's beta_start_ns).
+    :func:`wahwah.control.landscape.calibrate_stack` from x0 = A / A_est (A_est area-preserving) and beta0
+    (default the panel's beta_start_ns).
 
     Returns amplitude (rad/ns), x, beta_ns, gate_error, valid (angle within tolerance, gate error within the
     panel's cap, positive area).
     """
     area = shape.area()
-    if area <= 1e-9 * panel.tg_ns:
+    if not has_area(area, panel.tg_ns):
         return {"amplitude": np.nan, "x": np.nan, "beta_ns": np.nan, "gate_error": np.nan, "valid": False}
     est = panel.theta / (panel.lambda1 * area)
-    times, h = node_times_of(panel)
+    times, h = node_times(panel.tg_ns, panel.dt_ns)
     i, q = (np.asarray(e) for e in shape.with_beta(1.0).unit_envelopes(times))
 
     def propagate(index, x, beta):
@@ -132,13 +134,7 @@ def calibrate_shape(panel: Panel, shape, x0: float = 1.0, beta0: float | None = 
             "gate_error": error, "valid": bool(valid)}
 
 
-def node_times_of(panel: Panel):
-    """(Magnus node times (2, n), step h) of the panel's continuous pulses."""
-    times, _, h = node_grid(panel.tg_ns, panel.dt_ns, None)
-    return times, h
-
-
-def shape_design(panel: Panel, family: str, designed_for: tuple, shape, cal: dict) -> Design:
+def shape_design(family: str, designed_for: tuple, shape, cal: dict) -> Design:
     """A :class:`Design` of a calibrated analytic shape (``cal``: :func:`calibrate_shape` or a landscape point)."""
     mods = shape.modulations if isinstance(shape, MultiShape) else ((shape.Am, shape.fm_MHz),)
     params = {"modulations": [[float(a), float(f)] for a, f in mods], "beta_ns": float(cal["beta_ns"]),
@@ -150,7 +146,7 @@ def shape_design(panel: Panel, family: str, designed_for: tuple, shape, cal: dic
 def drag_design(panel: Panel) -> Design:
     """DRAG (A_m = 0) calibrated as the landscape's A_m = 0 column."""
     r = point(panel, 0.0, 0.0, *drag_seed(panel))
-    return shape_design(panel, "drag", (), panel.shape(0.0, 0.0), {**r, "amplitude": r["A_theta_MHz"] / MHZ_PER_RAD_NS})
+    return shape_design("drag", (), panel.shape(0.0, 0.0), {**r, "amplitude": r["A_theta_MHz"] / MHZ_PER_RAD_NS})
 
 
 def spectator_grid(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict) -> dict:
@@ -181,7 +177,7 @@ def wahwah_design(name: str, panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, g
     candidates += [r for r in optimise(panel, Am, fm_MHz, g, settings["optimiser_starts"],
                                        settings["optimiser_max_evals"], max_gate_error=cap) if r["feasible"]]
     best = min(candidates, key=lambda r: r["max_P2b"])
-    return shape_design(panel, "wahwah", (name,), panel.shape(best["Am"], best["fm_MHz"]),
+    return shape_design("wahwah", (name,), panel.shape(best["Am"], best["fm_MHz"]),
                         {**best, "amplitude": best["A_theta_MHz"] / MHZ_PER_RAD_NS}), pairs
 
 
@@ -217,9 +213,9 @@ def multi_design(named: dict, singles: list[Design], valleys_: list[list], setti
             shape = MultiShape(ref.tg_ns, tuple(map(tuple, np.reshape(z, (n, 2)))), 0.0, ref.sigma_ns,
                                ref.edge_offset)
             cal = calibrate_shape(ref, shape, warm["x"], warm["beta"])
-            r = {"cal": cal, "shape": shape, "cost": INFEASIBLE}
+            r = {"cost": INFEASIBLE}
             if cal["valid"] and cal["gate_error"] <= cap:
-                design = shape_design(ref, "wahwah_multi", (), shape, cal)
+                design = shape_design("wahwah_multi", (), shape, cal)
                 worst = max(spectator_numbers(p, design)["max_P2"] for p in watched)
                 r.update(cost=float(np.log10(max(worst, 1e-16))), design=design)
                 warm.update(x=cal["x"], beta=cal["beta_ns"])

@@ -106,9 +106,9 @@ def plot_chip_map(frame: pd.DataFrame, endangered_P2: float, vmin: float = 1e-8)
         sel = leak[leak.family == family]
         matrix = np.full((len(names), len(names)), np.nan)
         for _, r in sel.iterrows():
-            matrix[x[r.drive], x[r.spectator]] = max(r.max_P2, vmin) if np.isfinite(r.max_P2) else np.nan
+            matrix[x[r.drive], x[r.spectator]] = r.max_P2
         a.set_facecolor("0.88")
-        image = a.imshow(matrix, norm=norm, cmap="magma_r")
+        image = a.imshow(np.maximum(matrix, vmin), norm=norm, cmap="magma_r")  # colours clipped at vmin, text not
         for _, r in sel[sel.endangered.astype(bool)].iterrows():
             a.add_patch(plt.Rectangle((x[r.spectator] - 0.5, x[r.drive] - 0.5), 1, 1, fill=False, ec="#1f77b4", lw=1.5))
         for (i, j), v in np.ndenumerate(matrix):
