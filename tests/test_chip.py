@@ -201,6 +201,9 @@ def test_cli_bad_device_one_line_exit_1_nothing_written(tmp_path, capsys):
     assert main(["chip", EXAMPLE, "--tg", "16.5", "--csv", str(out)]) == 1  # not whole samples at 1 GS/s
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "chip.tg_ns" in err and not out.exists()
+    assert main(["chip", EXAMPLE, "--tg", "16", "--bias-point", "2", "--csv", str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--bias-point" in err and "chip.bias_point" in err and not out.exists()
     cfg = write(tmp_path / "cfg.yaml", {"chip": {"design": {"grid": {"Am_min": 0.2}}}})
     assert main(["chip", EXAMPLE, "--tg", "16", "--config", cfg, "--csv", str(out)]) == 1
     err = capsys.readouterr().err.strip()

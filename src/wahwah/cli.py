@@ -378,7 +378,7 @@ def chip_settings(args) -> tuple[dict, Device]:
     chip = merged.get("chip", {})
     bias = args.bias_point if args.bias_point is not None else chip.get("bias_point", 1)
     cfg = minimal_config(argparse.Namespace(device=args.device, bias_point=bias), files)
-    cfg["gate_times_ns"] = [args.tg]
+    cfg["gate_times_ns"] = [1.0]  # required by the schema; not used here (chip.tg_ns is)
     collisions = {**chip.get("collisions", {}), **({"thetas": [args.theta]} if args.theta else {})}
     cfg["chip"] = {**chip, "device": args.device, "bias_point": bias, "tg_ns": args.tg, "collisions": collisions}
     run = validate(cfg, "config", "<schema defaults>", locate=where)
@@ -389,7 +389,12 @@ def chip_settings(args) -> tuple[dict, Device]:
         raise ConfigError(f"command line (--tg): key 'chip.tg_ns': t_g = {args.tg:g} ns is {samples:g} samples at "
                           f"pulses.sample_rate_GSps = {rate:g} (the optimal pulse is played there); allowed: a whole "
                           f"number of samples >= optimal.basis = {K}")
-    return settings_of(run), resolve(load_device_file(args.device), bias, args.device)  # as the workflow: no overrides
+    raw = load_device_file(args.device)  # as the workflow: the chip's device file without overrides
+    known = sorted(int(k) for k in raw["bias_points"])
+    if bias not in known:
+        raise ConfigError(f"{where(['chip', 'bias_point'])}: key 'chip.bias_point': bias point {bias} is not in "
+                          f"{args.device}; allowed: {known}")
+    return settings_of(run), resolve(raw, bias, args.device)
 
 
 def _fail(source: str, parts: list, message: str):
