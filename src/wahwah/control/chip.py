@@ -321,7 +321,8 @@ def design_drive(device: Device, drive: str, theta: str, tg_ns: float, pulses: d
         best = min(designs[1:], key=lambda d: max(spectator_numbers(p, d)["max_P2"] for p in pans.values()))
         designs.append(optimal_design(named, [drag, best], opt, rate_GSps, pans))  # from DRAG and the best Wah-Wah
     if log:
-        log(f"drive {drive}, theta {theta}: endangered {endangered or '-'}; {len(designs)} designs")
+        log(f"drive {drive}, theta {theta}: endangered {endangered or '-'}; {len(designs)} designs"
+            + (f"; multi-modulation search {info}" if info else ""))
     return DriveDesigns(drive, theta, pans, designs, drag_p2, endangered, info)
 
 
