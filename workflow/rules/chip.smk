@@ -15,7 +15,8 @@ from wahwah.config.devicefile import load_device_file
 from wahwah.experiments.chip import settings_of as chip_settings_of
 
 CHIP_SETTINGS = chip_settings_of(RUN)
-CHIP_DRIVES = [k for k in load_device_file(CHIP["device"])["drives"]]
+_CHIP_RAW = load_device_file(CHIP["device"])
+CHIP_DRIVES = [k for k in _CHIP_RAW["transmons"] if k in _CHIP_RAW["drives"]]  # as control.chip.drives
 CHIP_TARGETS += [
     "results/chip/collisions.csv",
     "results/chip/designs.csv",

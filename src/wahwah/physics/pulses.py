@@ -2,7 +2,8 @@
 
 Omega_I(t) = A * g(t) * [1 - Am cos(wm (t - tg/2))],  Omega_Q(t) = beta * dOmega_I/dt,
 g a Gaussian of width sigma centred at tg/2 and truncated to [0, tg]. Amplitudes in
-rad/ns, times in ns, fm in MHz (wm = 2*pi*fm). DRAG is Am = 0.
+rad/ns, times in ns, fm in MHz (wm = 2*pi*fm). DRAG is Am = 0. Beyond the paper, :class:`MultiShape` has
+one modulation per protected spectator, 1 - sum_j Am_j cos(wm_j (t - tg/2)).
 """
 
 from __future__ import annotations
