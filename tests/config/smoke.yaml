@@ -53,8 +53,18 @@ speed_map:
 optimal:                        # the exported optimal pulses (beyond): one cheap start per seed
   random_starts: 0
   max_iterations: 40
-chip:                           # simultaneous gates and RB (issue 15 part 3): few relative phases, a short joint optimisation
-  simultaneous:
+chip:                           # the chip stage, reduced (seconds): CI builds it and the report shows it
+  enabled: true
+  collisions:                   # collision map and multi-spectator design: one theta, tiny searches
+    thetas: [pi]
+  design:
+    grid: {n_Am: 5, n_fm: 5}
+    optimiser_max_evals: 15
+    multi_valleys: 1
+    multi_starts: 1
+    multi_max_evals: 30
+    optimal_max_iterations: 5
+  simultaneous:                 # simultaneous gates and RB: few relative phases, a short joint optimisation
     relative_phases: 8
     phase_points: 11
     joint: {basis: 4, phases: 3, max_iterations: 10}

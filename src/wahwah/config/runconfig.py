@@ -177,4 +177,17 @@ def check_chip(cfg: dict, fail) -> dict:
             fail(["chip", "simultaneous", "families"], f"wahwah needs Table S3 rows (pulses.table) of "
                  f"{sim['pair'][0]} at bias point {chip['bias_point']} and t_g = {chip['tg_ns']:g} ns; allowed "
                  "without them: [drag]")
+    check_chip_design(chip, fail)
     return device
+
+
+def check_chip_design(chip: dict, fail) -> None:
+    """Cross-checks of chip.design the schema cannot make: a grid with A_m = 0 inside, f_m range not empty."""
+    grid = chip["design"]["grid"]
+    empty = grid["Am_max"] < 0 or grid["Am_max"] <= grid["Am_min"]
+    for key, bad in (("Am_min", grid["Am_min"] > 0), ("Am_max", empty)):
+        if bad:
+            fail(["chip", "design", "grid", key], f"the A_m range [{grid['Am_min']}, {grid['Am_max']}] must contain "
+                 "0 (DRAG) and be non-empty")
+    if grid["fm_max_MHz"] <= grid["fm_min_MHz"]:
+        fail(["chip", "design", "grid", "fm_max_MHz"], f"must exceed fm_min_MHz = {grid['fm_min_MHz']}")
