@@ -251,7 +251,8 @@ chip:                           # beyond the paper: N transmons on one feedline 
     multi_max_evals: 120
     optimal_max_iterations: 60  # L-BFGS-B iterations of the multi-spectator optimal pulse (else `optimal`'s settings)
     optimal_random_starts: 0
-    max_gate_error: 1.0e-3      # cap on the drive's own gate error; the recommendation: least max leakage within it
+    spectator_error_weight: 1.0 # weight of the spectators' qubit errors (0-1 neighbours) in the optimal pulse's objective
+    max_gate_error: 1.0e-3      # cap on the drive's own gate error; the recommendation: least worst-spectator damage within it
   # simultaneous gates and simultaneous RB
   simultaneous:
     pair: [qa, qb]              # driven at once (the RB engine's pair; first: the Wah-Wah transmon)

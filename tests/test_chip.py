@@ -240,3 +240,22 @@ def test_run_config_refuses_a_design_grid_without_drag(tmp_path):
     cfg = deep_merge(base, yaml.safe_load(Path(bad).read_text()))
     with pytest.raises(ConfigError, match=r"bad\.yaml.*chip\.design\.grid\.Am_min"):
         validate_run_config(cfg, [str(ROOT / "config" / "config.yaml"), bad])
+
+
+def test_spectator_error_term_gradient_is_exact_and_off_by_default():
+    """The optimal objective's spectator qubit-error term (a 0-1 neighbour's error, which the train's P2 misses):
+    exact gradient, equal to gates.gate_errors against the identity, and absent at weight 0."""
+    dev = load_device(EXAMPLE, 1)
+    s = SETTINGS
+    pans = chip.panels(dev, "qa", 16.0, "pi", s["pulses"], s["numerics"], {**s["probe"], "n_phases": 8})
+    args = (pans["qb"], 3, 80.0 / MHZ_PER_RAD_NS, 1.0, 8.0, None, (0.0,), (pans["qd"],))
+    obj, plain = Objective(*args, spectator_error_weight=0.7), Objective(*args)
+    x = obj.project(Shape(16.0, 0.0, 0.0, 0.3), 0.2) + 0.02 * np.random.default_rng(4).standard_normal(6)
+    value, grad = obj(x)
+    numeric = np.array([(obj(x + 1e-6 * e)[0] - obj(x - 1e-6 * e)[0]) / 2e-6 for e in np.eye(6)])
+    np.testing.assert_allclose(grad, numeric, rtol=1e-4, atol=1e-7)
+    t, t0 = obj.terms(x), plain.terms(x)
+    design = chip.Design("optimal", ("qb",), obj.pulse(x), 1.0, t["gate_error"], None, {})
+    expected = sum(chip.spectator_numbers(p, design)["spectator_error"] for p in (pans["qb"], pans["qd"]))
+    assert t["spectator_error"] == pytest.approx(0.7 * expected, rel=1e-6)
+    assert t0["spectator_error"] == 0.0 and t["value"] > t0["value"]

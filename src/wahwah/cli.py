@@ -438,7 +438,7 @@ def cmd_chip(args) -> int:
             best = d[d.recommended].iloc[0]
             if best.max_spectator_error > settings["design"]["max_gate_error"]:
                 print(f"    note: {best.design} leaves a spectator qubit error of {best.max_spectator_error:.1e} per "
-                      "pulse (not in the designs' objectives)")
+                      f"pulse, above {settings['design']['max_gate_error']:g}")
     gains = multi_gains(designs)
     for _, g in gains.iterrows():
         print(f"drive {g.drive}, theta {g.theta} (endangered {g.endangered.replace('+', ', ')}): max over every "
@@ -446,7 +446,7 @@ def cmd_chip(args) -> int:
               f"Wah-Wah for the worst ({g.worst_neighbour}) {g.max_P2_worst_neighbour_wahwah:.2e}, multi-modulation "
               f"{g.max_P2_multi_wahwah:.2e} (gain {g.gain_multi_wahwah:.3g}), optimal {g.max_P2_optimal:.2e} "
               f"(gain {g.gain_optimal:.3g})")
-    print(f"* recommended: least max over spectators of max_phi P2 among designs with own gate error <= "
+    print(f"* recommended: least max over spectators of max(max_phi P2, qubit error) among designs with own gate error <= "
           f"{settings['design']['max_gate_error']:g}; {elapsed:.1f} s")
     if args.csv:
         write_table(args.csv, table, {"device": args.device, "device_name": device.name, "bias_point":

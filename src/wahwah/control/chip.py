@@ -256,13 +256,14 @@ def _estimate(panel: Panel, shape) -> float:
 
 
 def optimal_design(named: dict, seeds: list[Design], optimal: dict, rate_GSps: float,
-                   guarded: dict | None = None) -> Design:
+                   guarded: dict | None = None, spectator_error_weight: float = 0.0) -> Design:
     """The sine-series pulse designed for the spectators of ``named`` ({name: panel}, one drive): they and those of
-    ``guarded`` in the objective (one smooth max), from ``seeds`` (projected onto the basis), as played at
-    ``rate_GSps``."""
+    ``guarded`` in the objective (one smooth max of their trains' P2, plus ``spectator_error_weight`` times their
+    qubit errors), from ``seeds`` (projected onto the basis), as played at ``rate_GSps``."""
     panels = list(named.values()) + [p for k, p in (guarded or {}).items() if k not in named]
     best = optimise_optimal(panels[0], optimal, {f"{s.family} {'+'.join(s.designed_for)}": (s.pulse, s.amplitude)
-                                                 for s in seeds}, rate_GSps, spectators=tuple(panels[1:]))
+                                                 for s in seeds}, rate_GSps, spectators=tuple(panels[1:]),
+                             spectator_error_weight=spectator_error_weight)
     _, held = played(best.pulse, 1.0, rate_GSps)
     coefficients = best.pulse.coefficients * MHZ_PER_RAD_NS
     return Design("optimal", tuple(named), held, 1.0, best.gate_error, rate_GSps,
@@ -319,7 +320,8 @@ def design_drive(device: Device, drive: str, theta: str, tg_ns: float, pulses: d
         opt = {**optimal, "max_iterations": design["optimal_max_iterations"],
                "random_starts": design["optimal_random_starts"]}
         best = min(designs[1:], key=lambda d: max(spectator_numbers(p, d)["max_P2"] for p in pans.values()))
-        designs.append(optimal_design(named, [drag, best], opt, rate_GSps, pans))  # from DRAG and the best Wah-Wah
+        designs.append(optimal_design(named, [drag, best], opt, rate_GSps, pans,  # from DRAG and the best Wah-Wah
+                                      design["spectator_error_weight"]))
     if log:
         log(f"drive {drive}, theta {theta}: endangered {endangered or '-'}; {len(designs)} designs"
             + (f"; multi-modulation search {info}" if info else ""))
@@ -327,7 +329,7 @@ def design_drive(device: Device, drive: str, theta: str, tg_ns: float, pulses: d
 
 
 def recommend(scores: dict, gate_errors_: dict, max_gate_error: float) -> str:
-    """The recommended design label: least ``scores`` (max over spectators of max_phi P2) among labels whose
+    """The recommended design label: least ``scores`` (max over spectators of max(max_phi P2, qubit error)) among labels whose
     gate error <= ``max_gate_error``; if none meets the cap, least gate error."""
     ok = [k for k in scores if gate_errors_[k] <= max_gate_error and np.isfinite(scores[k])]
     if ok:

@@ -195,7 +195,9 @@ class Objective:
 
     ``offsets_MHz``: the delta offsets (MHz) of the leakage term (one smooth max over them and the phases).
     ``spectators``: further panels (the same drive, other spectators ``op_b``) whose trains join that smooth max:
-    a pulse designed for several spectators' leakage together.
+    a pulse designed for several spectators' leakage together. ``spectator_error_weight`` w > 0 adds w times
+    each spectator's qubit error after one pulse (gate error against the identity up to a virtual Z, leakage
+    included; averaged over the offsets), the error a 0-1 neighbour suffers, which the train's P2 does not see.
     """
 
     panel: Panel
@@ -206,6 +208,7 @@ class Objective:
     rate_GSps: float | None
     offsets_MHz: tuple = (0.0,)
     spectators: tuple = ()
+    spectator_error_weight: float = 0.0
 
     def __post_init__(self):
         self._panels_b = [shifted_panel(p, o) for p in (self.panel, *self.spectators) for o in self.offsets_MHz]
@@ -237,19 +240,25 @@ class Objective:
         runs = [(pan, *propagate_with_adjoint(pan.op_b, a, b, self.h)) for pan in self._panels_b]
         p2 = np.array([train_leakage(pan, u[None])[0] for pan, u, _ in runs])  # (offsets, phases)
         surrogate, weights = smooth_max(p2.ravel(), self.power)
+        share, spectator_error = self.spectator_error_weight / len(self.offsets_MHz), 0.0
         for (pan, u, back_b), w in zip(runs, self.leakage_weight * weights.reshape(p2.shape)):
-            la, lb = back_b(train_adjoint(pan, u, w))
+            adjoint = train_adjoint(pan, u, w)
+            if share:
+                e, w_e = gate_error_adjoint(u, 0.0)
+                spectator_error += share * e
+                adjoint = adjoint + share * w_e
+            la, lb = back_b(adjoint)
             ga, gb = ga + la, gb + lb
         grad = np.stack([self.steps.T @ ga, self.steps.T @ gb])
         omega = self.samples @ c.T  # (N, 2)
         excess = np.maximum(0.0, np.sum(omega**2, axis=1) / self.max_amplitude**2 - 1)
         penalty = PENALTY * float(np.sum(excess**2))
         grad += (self.samples.T @ (4 * PENALTY * excess[:, None] * omega / self.max_amplitude**2)).T
-        total = error + self.leakage_weight * surrogate + penalty
+        total = error + self.leakage_weight * surrogate + spectator_error + penalty
         total += FLOOR
         return {"value": float(np.log(max(total, FLOOR))), "grad": self.max_amplitude * grad.ravel() / total,
                 "gate_error": error, "surrogate": surrogate, "max_P2b": float(np.max(p2)),
-                "penalty": penalty}
+                "spectator_error": spectator_error, "penalty": penalty}
 
     def __call__(self, x: np.ndarray) -> tuple[float, np.ndarray]:
         t = self.terms(x)
@@ -272,19 +281,19 @@ class OptimalPulse:
 
 
 def optimise(panel: Panel, settings: dict, seeds: dict, rate_GSps: float, log=None,
-             spectators: tuple = ()) -> OptimalPulse:
+             spectators: tuple = (), spectator_error_weight: float = 0.0) -> OptimalPulse:
     """Multi-start L-BFGS-B of the objective from ``seeds`` ({name: (Shape, amplitude rad/ns)}, projected onto
     the basis) and ``settings['random_starts']`` seeded random perturbations of the first seed.
 
     ``settings``: the config's ``optimal`` section (basis, max_amplitude_MHz, leakage_weight,
     smooth_max_power, random_starts, max_iterations, seed, robust_MHz, robust_points). Every start's
     numbers are those of its samples at ``rate_GSps`` as played (on ``panel``'s spectator; ``spectators``: further
-    panels in the objective, :class:`Objective`).
+    panels in the objective, and ``spectator_error_weight`` their qubit errors', :class:`Objective`).
     """
     offsets = tuple(delta_offsets(settings["robust_MHz"], settings["robust_points"]))
     objective = Objective(panel, settings["basis"], settings["max_amplitude_MHz"] / MHZ_PER_RAD_NS,
                           settings["leakage_weight"], settings["smooth_max_power"], rate_GSps, offsets,
-                          tuple(spectators))
+                          tuple(spectators), spectator_error_weight)
     starts = {name: objective.project(shape, amplitude) for name, (shape, amplitude) in seeds.items()}
     rng = np.random.default_rng(settings["seed"])
     first = next(iter(starts.values()))

@@ -6,9 +6,10 @@ landscape probe's max over phi of its final P2 (four pulses, spectator in (|0> +
 its qubit error after one pulse up to a virtual Z (the measure for 0-1 neighbours: an average
 gate infidelity against the identity, leakage included, phase-independent), the phase the pulse
 induces on it (deg, :func:`wahwah.experiments.observables.induced_phase_rad`) and the drive's own
-gate error. The recommended design of a (drive, theta) is the one of least max over every
-spectator of max_phi P2 among those whose own gate error is within chip.design.max_gate_error
-(:func:`wahwah.control.chip.recommend`).
+gate error. The recommended design of a (drive, theta) is the one of least damage to its worst
+spectator, max over spectators of max(max_phi P2, qubit error), among those whose own gate error is
+within chip.design.max_gate_error (:func:`wahwah.control.chip.recommend`): a pulse that protects a
+1-2 neighbour by exciting a 0-1 neighbour is not recommended.
 """
 
 from __future__ import annotations
@@ -61,7 +62,7 @@ def drive_rows(device: Device, dd: DriveDesigns, window_MHz: float, max_gate_err
                          "gate_error": design.gate_error, "recommended": False})
     scores = {}
     for r in rows:
-        scores[r["design"]] = max(scores.get(r["design"], 0.0), r["max_P2"])
+        scores[r["design"]] = max(scores.get(r["design"], 0.0), r["max_P2"], r["spectator_error"])
     errors = {label(d): d.gate_error for d in dd.designs}
     best = recommend(scores, errors, max_gate_error)
     for r in rows:

@@ -555,6 +555,7 @@ properties:
           multi_starts: {type: integer, minimum: 1, default: 2, description: best seeds refined by Nelder-Mead in the multi-modulation search}
           multi_max_evals: {type: integer, minimum: 1, default: 120, description: objective evaluations per start of the multi-modulation search}
           optimal_max_iterations: {type: integer, minimum: 1, default: 60, description: L-BFGS-B iterations per start of the multi-spectator optimal pulse (the rest of its settings are `optimal`'s)}
+          spectator_error_weight: {type: number, minimum: 0, default: 1.0, description: "weight of every spectator's qubit error after one pulse (up to a virtual Z) in the optimal pulse's objective, beside the trains' leakage; 0: leakage only"}
           optimal_random_starts: {type: integer, minimum: 0, default: 0, description: seeded random starts of the optimal pulse beside the DRAG and Wah-Wah designs}
           max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3, description: "cap on the drive's own gate error (up to a virtual Z) of every Wah-Wah design; the recommended design is the one of least max over spectators of max_phi P2 among those within it"}
       # --- simultaneous gates and simultaneous RB (experiments/simultaneous.py) ---
