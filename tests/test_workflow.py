@@ -63,6 +63,10 @@ def test_full_build_then_nothing_to_do(workdir):
         for ext in ("pdf", "png", "csv"):
             assert (workdir / f"results/figures/{name}.{ext}").stat().st_size > 0
     assert (workdir / "results/tables/scorecard.csv").exists()
+    # the smoke config enables the chip stage (reduced): collision map, designs, simultaneous gates and RB
+    for path in ("results/chip/collisions.csv", "results/chip/multi_spectator.csv", "results/chip/simultaneous_rb.csv",
+                 "results/figures/chip_map.png", "results/figures/simultaneous_rb.csv"):
+        assert (workdir / path).stat().st_size > 0
     assert snakemake(workdir) == set()
 
 
@@ -81,6 +85,20 @@ def test_bad_config_stops_before_any_result(tmp_path):
     bad = fresh / "bad.yaml"
     bad.write_text(yaml.safe_dump({"numerics": {"dt_ns": -0.1}}))
     with pytest.raises(Exception, match=r"bad\.yaml: key 'numerics\.dt_ns'"):
+        snakemake(fresh, configfiles=[bad])
+    assert not (fresh / "results").exists()
+
+
+def test_bad_chip_device_stops_before_any_result(tmp_path):
+    """A chip device whose drive table leaves out a transmon: one error naming the device file and the key."""
+    fresh = copy_workflow(tmp_path)
+    device = yaml.safe_load((fresh / "config/devices/four_transmon_example.yaml").read_text())
+    del device["drives"]["qc"]["couplings"]["qd"]
+    (fresh / "chip.yaml").write_text(yaml.safe_dump(device))
+    bad = fresh / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"chip": {"device": "chip.yaml"}}))
+    with pytest.raises(Exception, match=r"key 'chip\.device': chip\.yaml is not a valid device file: chip\.yaml: key "
+                                         r"'drives\.qc\.couplings\.qd': missing"):
         snakemake(fresh, configfiles=[bad])
     assert not (fresh / "results").exists()
 

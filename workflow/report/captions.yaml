@@ -197,6 +197,19 @@ figures:
       modulation per endangered spectator and the optimal sine-series pulse, both designed against every
       spectator's leakage at once; boxed: endangered.
 
+  simultaneous_rb:
+    shows: standard, alternating and simultaneous RB of the pair on one chip, DRAG, Wah-Wah and jointly optimised pulses
+    caption: >-
+      Beyond the paper: randomized benchmarking of the pair chip.simultaneous.pair of chip.device at t_g = chip.tg_ns
+      on the open-system engine (the RB stage's noise, sequences and fits). Standard: each transmon alone, t_s =
+      2 (t_g + t_b), t_b = chip.simultaneous.tb_ns; alternating: the other transmon's pulse centred in each buffer
+      (t_b = t_g + 4 ns), t_s twice as long; simultaneous: both transmons' sequences at once, slot by slot, t_s =
+      2 (t_g + t_b). Families: both DRAG; Q_a's Table S3 Wah-Wah with Q_b DRAG; sine-series pulses optimised
+      together under simultaneous driving (mean over the carriers' relative phase). Top: EPS with 95 % bootstrap
+      intervals; bottom: the mean decays. Where both pulse at once each transmon sees both carriers' fields, the
+      relative phase of the two carriers changing from slot to slot (interpolated exactly in it). Optional
+      (chip.enabled).
+
   rb_decays:
     shows: fidelity decays behind Fig. 3 and their fits
     caption: >-
@@ -297,3 +310,10 @@ tables:  # name -> what the table holds (a few words)
   robustness: "max_φ P2b and gate error per family, t_g, θ under δ, amplitude, Q_b-noise and AWG cases; δ widths"
   speed_limits: "shortest t_g per δ, θ, family (DRAG, Wah-Wah, optimal) and threshold"
   optimal_pulses: "optimal Q_a pulses as played: max_φ P2b, gate error, peak from their samples"
+  chip_collisions: "chip collision map: per drive, spectator, θ and design, δ of the 0-1 and 1-2 transitions, leakage, qubit error, induced phase"
+  chip_designs: "chip designs per drive and θ: parameters, gate error, worst spectator leakage and error, recommended"
+  chip_multi_spectator: "multi-spectator pulses against the Wah-Wah designed for the worst neighbour"
+  chip_simultaneous_pulses: "the pair's pulses of each family for simultaneous driving"
+  chip_simultaneous_gates: "simultaneous π and π/2 gates: errors and leakage alone and at once, over the relative phase"
+  chip_simultaneous_rb: "EPS of standard, alternating and simultaneous RB of the pair"
+  chip_simultaneous_rb_decays: "mean decays of the chip's RB protocols"

@@ -19,7 +19,7 @@ REPORT_CATEGORIES = {"scorecard": "1. Scorecard", "main": "2. Main-text figures"
 # Figures beyond the paper, in the order of the stages that make them; others follow by name.
 REPORT_BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_limit_map", "quantum_speed_limit", "robustness",
                        "rb_decays", "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget", "inference",
-                       "predictions", "sensitivity"]
+                       "predictions", "sensitivity", "chip_map", "simultaneous_rb"]
 REPORT_CAPTIONS = yaml.safe_load((REPORT_DIR / "captions.yaml").read_text())
 
 
