@@ -5,8 +5,7 @@ import pytest
 
 from wahwah.analysis.rb import fit_decay
 from wahwah.experiments.rb import PulsePair, data_points, ideal_pairs, simulate_rb
-from wahwah.experiments.rb_sequences import (IDENTITY, PAULI_SETS, PULSE, VIRTUAL_Z, draw_sequences, ideal_gate,
-                                             n_max_for, phase_of, seed_for, sequences_frame)
+from wahwah.experiments.rb_sequences import (IDENTITY, PAULI_SETS, PULSE, VIRTUAL_Z, draw_sequences, n_max_for, phase_of, seed_for, sequences_frame)
 from wahwah.physics.decoherence import Noise
 from wahwah.experiments.virtualz import AXES, echo_phases, phase_per_pulse
 from wahwah.physics.engine import Batch, gate_superops, open_system

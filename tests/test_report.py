@@ -2,7 +2,6 @@
 figures and tables, and (when a run has built it) the report page itself."""
 
 import re
-from pathlib import Path
 
 import pandas as pd
 import pytest

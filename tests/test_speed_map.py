@@ -12,7 +12,6 @@ import pytest
 import yaml
 
 from wahwah.config.configtools import ConfigError
-from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import validate_run_config
 from wahwah.control.landscape import drag_seed, make_panel, point
 from wahwah.control.speed_map import (bias_point_deltas, check_settings, chunk, delta_grid, detuned, evaluate_point,

@@ -33,7 +33,7 @@ from wahwah.control.optimal import (REPORT_POINTS, optimise as optimise_optimal,
 from wahwah.experiments.chip import collision_map, multi_gains, settings_of
 from wahwah.control.speed_map import bound, bound_settings, check_bound, check_threshold, probe_settings, pulse_settings
 from wahwah.io import write_table
-from wahwah.physics.device import TRANSMONS, Device, resolve
+from wahwah.physics.device import Device, resolve
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, HeldSamples
 from wahwah.report.device_summary import device_summary
 

@@ -49,7 +49,7 @@ def _check_structure(raw: dict, path: str) -> None:
                 _fail(path, f"drives.{drive}.couplings.{k}", f"no transmon of that name; allowed: {names}")
     for name in names:
         if name not in raw["drives"]:
-            _fail(path, f"drives.{name}", f"missing: every transmon has a drive; allowed: {{}} (couplings from "
+            _fail(path, f"drives.{name}", "missing: every transmon has a drive; allowed: {} (couplings from "
                   "the Rabi ratios) or {couplings: ...}")
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from wahwah.config.configtools import ConfigError, deep_merge
-from wahwah.config.devicefile import RESERVED_SUFFIX, TRANSMONS, load_device_file
+from wahwah.config.devicefile import RESERVED_SUFFIX, TRANSMONS, load_device_file  # noqa: F401 (TRANSMONS re-exported)
 
 TWO_PI = 2.0 * np.pi
 CARRIER_12_SUFFIX = RESERVED_SUFFIX  # drive "<k>12": the carrier at f12 of transmon k (1-2 pulses)
