@@ -5,7 +5,6 @@ Run: python benchmarks/bench_simultaneous.py [repeats]
 """
 
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -19,16 +18,8 @@ from wahwah.physics.pulses import THETAS, Shape
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
+from bench_gates import median_seconds  # noqa: E402  (benchmarks/ is the script's folder)
 from test_multitone import NAMES, TONES, WINDOW, joint_propagator  # noqa: E402
-
-
-def median_seconds(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
 
 
 def main(repeats: int = 3) -> None:

@@ -22,7 +22,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from wahwah.config.configtools import ConfigError, deep_merge, file_setting, load_yaml, validate
+from wahwah.config.configtools import ConfigError, deep_merge, file_setting, key_path, load_yaml, validate
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import check_chip_design, table_key, validate_run_config
 from wahwah.analysis.inference import check_config as check_inference_config
@@ -398,7 +398,7 @@ def chip_settings(args) -> tuple[dict, Device]:
 
 
 def _fail(source: str, parts: list, message: str):
-    raise ConfigError(f"{source}: key '{'.'.join(map(str, parts))}': {message}")
+    raise ConfigError(f"{source}: key '{key_path(parts)}': {message}")
 
 
 def cmd_chip(args) -> int:
@@ -446,8 +446,8 @@ def cmd_chip(args) -> int:
               f"Wah-Wah for the worst ({g.worst_neighbour}) {g.max_P2_worst_neighbour_wahwah:.2e}, multi-modulation "
               f"{g.max_P2_multi_wahwah:.2e} (gain {g.gain_multi_wahwah:.3g}), optimal {g.max_P2_optimal:.2e} "
               f"(gain {g.gain_optimal:.3g})")
-    print(f"* recommended: least max over spectators of max(max_phi P2, qubit error) among designs with own gate error <= "
-          f"{settings['design']['max_gate_error']:g}; {elapsed:.1f} s")
+    print("* recommended: least max over spectators of max(max_phi P2, qubit error) among designs with own gate "
+          f"error <= {settings['design']['max_gate_error']:g}; {elapsed:.1f} s")
     if args.csv:
         write_table(args.csv, table, {"device": args.device, "device_name": device.name, "bias_point":
                                       device.bias_point, **{k: v for k, v in settings.items()},

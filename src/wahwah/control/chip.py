@@ -329,8 +329,8 @@ def design_drive(device: Device, drive: str, theta: str, tg_ns: float, pulses: d
 
 
 def recommend(scores: dict, gate_errors_: dict, max_gate_error: float) -> str:
-    """The recommended design label: least ``scores`` (max over spectators of max(max_phi P2, qubit error)) among labels whose
-    gate error <= ``max_gate_error``; if none meets the cap, least gate error."""
+    """The recommended design label: least ``scores`` (max over spectators of max(max_phi P2, qubit error))
+    among labels whose gate error <= ``max_gate_error``; if none meets the cap, least gate error."""
     ok = [k for k in scores if gate_errors_[k] <= max_gate_error and np.isfinite(scores[k])]
     if ok:
         return min(ok, key=lambda k: scores[k])

@@ -20,10 +20,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from wahwah.control.optimal import FLOOR, SineSeries, gate_error_adjoint, propagate_with_adjoint, sine_basis
+from wahwah.control.optimal import (FLOOR, SineSeries, exponent_weights, gate_error_adjoint, propagate_with_adjoint,
+                                    sine_basis)
 from wahwah.physics.device import TWO_PI, Device
 from wahwah.physics.model import ladder_terms
-from wahwah.physics.propagate import _A1, _A2, node_times
+from wahwah.physics.propagate import node_times
 
 
 @dataclass(frozen=True)
@@ -34,13 +35,6 @@ class _Ops:
     hx: np.ndarray
     hy: np.ndarray
     levels: int
-
-
-def _exponent_weights(values: np.ndarray) -> np.ndarray:
-    """Node values (..., 2, n) -> exponent amplitudes (..., 2n) in time order ((A2, A1) then (A1, A2) per step)."""
-    first = _A2 * values[..., 0, :] + _A1 * values[..., 1, :]
-    second = _A1 * values[..., 0, :] + _A2 * values[..., 1, :]
-    return np.stack([first, second], axis=-1).reshape(values.shape[:-2] + (-1,))
 
 
 @dataclass
@@ -61,7 +55,7 @@ class JointObjective:
     def __post_init__(self):
         times, self.h = node_times(self.tg_ns, self.dt_ns)  # (2, n)
         s = sine_basis(self.tg_ns, self.K, times)  # (K, 2, n)
-        self.basis = _exponent_weights(s)  # (K, E)
+        self.basis = exponent_weights(s)  # (K, E)
         self.psi = TWO_PI * np.arange(self.phases) / self.phases
         self.ops = {}
         for i, k in enumerate(self.pair):
@@ -69,7 +63,8 @@ class JointObjective:
             offset = TWO_PI * (self.device.carrier_GHz(k) - self.device.carrier_GHz(o))
             angle = self.psi[:, None, None] + offset * times[None]  # (P, 2, n)
             # exponent amplitudes of the other field per coefficient: Re z = sum c_I s cos - c_Q s sin, Im z likewise
-            cos, sin = _exponent_weights(np.cos(angle)[:, None] * s[None]), _exponent_weights(np.sin(angle)[:, None] * s[None])
+            cos = exponent_weights(np.cos(angle)[:, None] * s[None])
+            sin = exponent_weights(np.sin(angle)[:, None] * s[None])
             self.ops[k] = {"h0": np.diag(self.device.frame_energies(k, k, self.levels)).astype(complex),
                            "own": ladder_terms(self.device.lambdas(k, k, self.levels)),
                            "other": ladder_terms(self.device.lambdas(o, k, self.levels)), "cos": cos, "sin": sin}

@@ -49,6 +49,14 @@ def sine_basis(tg_ns: float, K: int, t_ns) -> np.ndarray:
     return np.where((t >= 0) & (t <= tg_ns), np.sin(k * np.pi * t / tg_ns), 0.0)
 
 
+def exponent_weights(values: np.ndarray) -> np.ndarray:
+    """Node values (..., 2, n) -> amplitudes (..., 2n) of the Magnus exponentials in time order ((A2, A1) then
+    (A1, A2) per step)."""
+    first = _A2 * values[..., 0, :] + _A1 * values[..., 1, :]
+    second = _A1 * values[..., 0, :] + _A2 * values[..., 1, :]
+    return np.stack([first, second], axis=-1).reshape(values.shape[:-2] + (-1,))
+
+
 @dataclass(frozen=True)
 class SineSeries:
     """A pulse of the basis: ``coefficients`` (2, K) of Omega_I and Omega_Q in rad/ns; behaves as a unit Shape."""
@@ -214,9 +222,7 @@ class Objective:
         self._panels_b = [shifted_panel(p, o) for p in (self.panel, *self.spectators) for o in self.offsets_MHz]
         _, self._at, self.h = node_grid(self.panel.tg_ns, self.panel.dt_ns, self.rate_GSps)
         s = sine_basis(self.panel.tg_ns, self.K, self._at)  # (K, 2, n)
-        # exponent coefficients (2n, K), time order: first (A2, A1) then second (A1, A2) exponential of each step
-        self.steps = np.stack([_A2 * s[:, 0] + _A1 * s[:, 1], _A1 * s[:, 0] + _A2 * s[:, 1]], axis=-1)
-        self.steps = self.steps.reshape(self.K, -1).T
+        self.steps = exponent_weights(s).T  # (2n, K): exponent coefficients in time order
         self._nodes = s.reshape(self.K, -1).T  # (2n, K): the envelope at the nodes
         tg = self.panel.tg_ns
         t = (np.arange(round(tg * self.rate_GSps)) + 0.5) / self.rate_GSps if self.rate_GSps else self._at.ravel()
