@@ -1,13 +1,12 @@
 """The bound: one chunk of delta values (rule bound_chunk), or the chunks joined (bound_table)."""
 
-import json
 import time
 
 import pandas as pd
 
 from common import logger
 from wahwah.control.speed_map import bound
-from wahwah.io import metadata_path, write_table
+from wahwah.io import write_table
 from wahwah.physics.device import load_device
 
 log = logger(snakemake)
@@ -24,14 +23,13 @@ if snakemake.rule == "bound_chunk":
     write_table(snakemake.output[0], pd.DataFrame(rows),
                 {"chunk": snakemake.wildcards.chunk, "deltas_MHz": p.deltas_MHz, "settings": p.settings,
                  "optimal": p.optimal, "rate_GSps": p.rate_GSps, "pulses": p.pulses, "numerics": p.numerics,
-                 "probe": p.probe, "device": p.device, "overrides": p.overrides, "seconds": seconds})
+                 "probe": p.probe, "device": p.device, "overrides": p.overrides})
 else:
     frame = pd.concat([pd.read_csv(f) for f in snakemake.input.chunks], ignore_index=True)
     frame = frame.sort_values(["theta", "delta_MHz", "threshold", "family"], ascending=[True, True, False, True],
                               ignore_index=True)
-    seconds = [json.loads(metadata_path(f).read_text())["parameters"]["seconds"] for f in snakemake.input.chunks]
-    log.info("%d rows from %d chunks; chunk times %s s", len(frame), len(seconds), [round(s, 1) for s in seconds])
+    log.info("%d rows from %d chunks", len(frame), len(snakemake.input.chunks))
     write_table(snakemake.output[0], frame,
-                {"settings": p.settings, "optimal": p.optimal, "chunk_seconds": seconds,
+                {"settings": p.settings, "optimal": p.optimal,
                  "note": "tg_min_ns: shortest t_g of the grid with max_phi P2b and gate error <= threshold (NaN: "
                          "none); DRAG full scan, Wah-Wah and optimal bisected; optimal as played (ZOH)"})

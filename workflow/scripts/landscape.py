@@ -21,11 +21,11 @@ if snakemake.rule == "landscape_measured":
     out = measured_procedure(panel, Am, fm, grid, p.procedure["n_phases"], log=log.info)
     seconds = time.perf_counter() - start
     log.info("%d points (%d valid) in %.2f s", out["valid"].size, out["valid"].sum(), seconds)
-    write_arrays(snakemake.output[0], {**meta, "procedure": p.procedure, "seconds": seconds}, Am=Am, fm_MHz=fm, **out)
+    write_arrays(snakemake.output[0], {**meta, "procedure": p.procedure}, Am=Am, fm_MHz=fm, **out)
 else:
     Am, fm = grid_axes(p.landscape)
     grid = landscape(panel, Am, fm, log=log.info)
     seconds = time.perf_counter() - start
     log.info("%d points (%d valid) in %.2f s: %.2f ms per calibrated point", grid["valid"].size,
              grid["valid"].sum(), seconds, 1e3 * seconds / max(grid["valid"].sum(), 1))
-    write_arrays(snakemake.output[0], {**meta, "seconds": seconds}, Am=Am, fm_MHz=fm, **grid)
+    write_arrays(snakemake.output[0], meta, Am=Am, fm_MHz=fm, **grid)

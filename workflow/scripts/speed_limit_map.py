@@ -1,13 +1,12 @@
 """Speed-limit map: one chunk of delta values (rule speed_map_chunk), or the chunks joined (speed_map_table)."""
 
-import json
 import time
 
 import pandas as pd
 
 from common import logger
 from wahwah.control.speed_map import shortest, speed_map, table
-from wahwah.io import metadata_path, write_table
+from wahwah.io import write_table
 from wahwah.physics.device import load_device
 
 log = logger(snakemake)
@@ -23,16 +22,15 @@ if snakemake.rule == "speed_map_chunk":
     write_table(snakemake.output[0], pd.DataFrame(rows),
                 {"chunk": snakemake.wildcards.chunk, "deltas_MHz": p.deltas_MHz, "settings": p.settings,
                  "pulses": p.pulses, "numerics": p.numerics, "probe": p.probe, "device": p.device,
-                 "overrides": p.overrides, "seconds": seconds})
+                 "overrides": p.overrides})
 else:
     frame = pd.concat([pd.read_csv(f) for f in snakemake.input.chunks], ignore_index=True)
     frame = frame.sort_values(["theta", "delta_MHz", "envelope", "tg_ns"], ignore_index=True)
-    seconds = [json.loads(metadata_path(f).read_text())["parameters"]["seconds"] for f in snakemake.input.chunks]
     for r in shortest(frame.to_dict("records")):
         log.info("theta %s, delta %+7.1f MHz, %-6s: shortest t_g %s ns", r["theta"], r["delta_MHz"], r["envelope"],
                  r["shortest_tg_ns"])
-    log.info("%d rows from %d chunks; chunk times %s s", len(frame), len(seconds), [round(s, 1) for s in seconds])
+    log.info("%d rows from %d chunks", len(frame), len(snakemake.input.chunks))
     write_table(snakemake.output[0], frame,
-                {"settings": p.settings, "bias_point_deltas_MHz": p.bias_deltas, "chunk_seconds": seconds,
+                {"settings": p.settings, "bias_point_deltas_MHz": p.bias_deltas,
                  "note": "DRAG rows: every t_g of the grid; Wah-Wah rows: the t_g the search visited "
                          "(search 'bisect' assumes that Wah-Wah, once it meets, meets at every longer t_g)"})

@@ -21,8 +21,7 @@ for _, r in gates.iterrows():
     elapsed = time.perf_counter() - start
     for k in TRANSMONS:
         rows.append({**{c: r[c] for c in ("bias_point", "tg_ns", "target", "envelope", "theta", "parameters")},
-                     "transmon": k, "members": g.superops[k].shape[0], "key": g.keys[k], "cache_hit": g.hits[k],
-                     "seconds": elapsed})
+                     "transmon": k, "members": g.superops[k].shape[0], "key": g.keys[k]})
     log.info("%s %s %s tg=%g %s: keys %s hits %s (%.3f s)", r.target, r.envelope, r.theta, r.tg_ns,
              r.parameters, g.keys, g.hits, elapsed)
 write_table(snakemake.output[0], pd.DataFrame(rows), {"settings": p.settings, "numerics": p.numerics})
