@@ -149,7 +149,7 @@ def test_report_copies_every_declared_figure_and_table(workflow_globals):
 
 def test_figures_are_in_paper_order_with_real_captions(workflow_globals):
     g, _ = workflow_globals
-    info = g["REPORT_FIGURE_INFO"]
+    info = g["REPORT"].figure_info
     by_category = {}
     for name, i in info.items():
         by_category.setdefault(i["category"], []).append((i["labels"]["#"], name))
@@ -225,3 +225,85 @@ def test_built_report_shows_every_figure_and_the_scorecard():
     for png in copies:
         assert f"results/report/figures/{png.name}" in page, png.stem
     assert "results/report/scorecard.html" in page and "1. Scorecard" in page
+
+
+# ---- what the report holds (wahwah.report.contents), without a workflow
+
+def test_figures_sort_in_paper_order_then_by_stage():
+    from wahwah.report.contents import figure_order, figure_section
+
+    names = ["coherence", "figS10", "zeta", "fig3", "figS3_bias2_tg20", "figS2", "fig10", "figS3", "chip_map", "fig1"]
+    assert sorted(names, key=figure_order) == ["fig1", "fig3", "fig10", "figS2", "figS3", "figS3_bias2_tg20",
+                                               "figS10", "coherence", "chip_map", "zeta"]
+    assert [figure_section(n) for n in ("fig2", "figS4_qa", "fig2b", "figSx")] == [
+        "main", "supplement", "beyond", "beyond"]
+
+
+def test_caption_values_follow_the_config_and_mark_missing_keys():
+    from wahwah.report.contents import caption_values, fill
+
+    run = {"bias_points": [1, 2], "gate_times_ns": [16, 20.5], "rb": {"trains": 3, "randomisations": 4,
+                                                                     "noise_fit": {"target_eps": 0.004}},
+           "decoherence": {"correlation_time_us": {"qa": None, "qb": "fitted"}}, "qpt": {"t_idle_us": [0.5, 0.0, 2]},
+           "beyond": {"amplitude_error": 0.02, "awg": {"sample_rate_GSps": None}}, "pulses": {"sample_rate_GSps": 1.2}}
+    v = caption_values(run, rb_main_tg=16.0, rb_s4_tg=[16, 24])
+    assert v["bias_points"] == "1, 2" and v["gate_times"] == "16, 20.5" and v["rb_main_tg"] == "16"
+    assert v["rb_s4_tg"] == "16, 24" and v["rb_sequences"] == "12" and v["rb_target_eps"] == "0.4 %"
+    assert v["tau_qa"] == "quasi-static" and v["tau_qb"] == "correlated, τ_c fitted to RB"
+    assert v["qpt_tidle"] == "0 to 2" and v["rob_amp_pct"] == "2" and v["rob_rate"] == "1.2"
+    assert v["levels"] == "?" and v["qpt_sequences"] == "1"  # a missing key shows as ?, a missing count as 1
+    assert fill("{bias_points} at {tg} ns, {unknown}", v, tg=16) == "1, 2 at 16 ns, {unknown}"
+
+
+class _Rule:
+    """A stand-in for a Snakemake rule: one output pattern, static inputs."""
+
+    def __init__(self, name, output, inputs):
+        self.name, self.output, self.input = name, output, inputs
+
+    def is_producer(self, path):
+        return re.fullmatch(re.sub(r"\\\{(\w+)\\\}", r"(?P<\1>[^/]+)", re.escape(self.output)), path) is not None
+
+    def get_wildcards(self, path):
+        return re.fullmatch(re.sub(r"\\\{(\w+)\\\}", r"(?P<\1>[^/]+)", re.escape(self.output)), path).groupdict()
+
+
+def test_tables_are_those_the_targets_read_transitively():
+    from wahwah.report.contents import report_contents
+
+    rules = [_Rule("all", "", ["results/tables/unused.csv"]),
+             _Rule("figure", "results/figures/fig{n}.png", ["results/tables/gates.csv", "results/x/{n}.npz",
+                                                           lambda wc: "results/tables/by_function.csv"]),
+             _Rule("gates", "results/tables/gates.csv", ["results/chip/collisions.csv", "results/{missing}.csv"]),
+             _Rule("chip", "results/chip/collisions.csv", ["config/devices/chip.yaml"]),
+             _Rule("score", "results/tables/scorecard.csv", [])]
+    targets = ["results/figures/fig2.png", "results/figures/fig2.csv", "results/figures/coherence.png",
+               "results/figures/fig1.png", "results/tables/scorecard.csv"]
+    captions = {"figures": {"fig2": {"label": "Fig. 2", "shows": "at {bias_points}", "caption": "Two. {levels}."}},
+                "tables": {"gates": "gates at {bias_points}"}}
+    r = report_contents(targets, rules, {"bias_points": [1], "numerics": {"levels": 4}}, captions)
+    assert r.figures == ["fig1", "fig2", "coherence"]
+    assert r.table_paths == {"scorecard": "results/tables/scorecard.csv", "gates": "results/tables/gates.csv",
+                             "chip_collisions": "results/chip/collisions.csv"}
+    assert r.tables == ["scorecard", "gates", "chip_collisions"]  # the scorecard first, then in the order found
+    fig2 = r.figure_info["fig2"]
+    assert fig2["caption"] == "Two. 4." and fig2["data"] == "results/figures/fig2.csv"
+    assert fig2["labels"] == {"#": "02", "figure": "Fig. 2", "shows": "at 1"}
+    assert r.figure_info["coherence"]["labels"]["#"] == "01" and r.figure_info["coherence"]["category"] == (
+        "4. Beyond the paper")
+    assert "no caption written yet" in r.figure_info["fig1"]["caption"] and r.figure_info["fig1"]["data"] == ""
+    assert r.table_info["gates"]["holds"] == "gates at 1" and r.table_info["chip_collisions"]["holds"] == (
+        "table chip_collisions")
+    assert [r.table_info[t]["labels"]["#"] for t in r.tables] == ["01", "02", "03"]
+
+
+def test_the_fig_s3_panels_share_one_caption():
+    from wahwah.report.contents import figure_info, one_of
+
+    captions = {"figures": {"figS3_panel": {"label": "Fig. S3 ({bias}, {tg} ns)", "caption": "Panel {bias}."}}}
+    info = figure_info(["figS3_bias2_tg20"], ["results/figures/figS3.csv"], captions, {})
+    assert info["figS3_bias2_tg20"]["caption"] == "Panel 2." and info["figS3_bias2_tg20"]["data"] == (
+        "results/figures/figS3.csv")
+    assert info["figS3_bias2_tg20"]["labels"]["figure"] == "Fig. S3 (2, 20 ns)"
+    assert re.fullmatch(one_of(["a.b", "c"]), "a.b") and not re.fullmatch(one_of(["a.b"]), "axb")
+    assert not re.fullmatch(one_of([]), "")

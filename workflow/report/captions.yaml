@@ -1,6 +1,6 @@
 # Captions of the HTML report (`snakemake --report results/report.html`), read by
 # workflow/rules/report.smk. reStructuredText; {name} fields are filled from the run's
-# config (report.smk, CAPTION_VALUES), so the numbers follow the config that built the run.
+# config (wahwah.report.contents.caption_values), so the numbers follow the config that built the run.
 # Keep the texts plain (no markup; write \| for a "|"): the report also lists them as job parameters.
 #
 # figures: name -> label (paper figures: the paper's numbering; others are listed by name),
