@@ -1,5 +1,7 @@
-"""Shared fixtures: the paper's device at bias point 1, its calibrated Table S3 pulses and open system."""
+"""Shared fixtures: the paper's device at bias point 1, its calibrated Table S3 pulses and open system; the
+smoke workflow built once per session."""
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +12,7 @@ from wahwah.physics.engine import open_system
 from wahwah.control.gates import calibrate
 from wahwah.physics.model import driven_pair, driven_transmon
 from wahwah.physics.pulses import THETAS, Shape
+from smoke import shared_build
 
 ROOT = Path(__file__).resolve().parents[1]
 DEVICE_FILE = ROOT / "config" / "devices" / "vesterinen2014.yaml"
@@ -78,3 +81,13 @@ def qb_calibrated(device):
 @pytest.fixture(scope="session")
 def rng():
     return np.random.default_rng(20140601)
+
+
+@pytest.fixture(scope="session")
+def smoke_build(tmp_path_factory):
+    """The smoke workflow, built once per test session (all pytest-xdist workers) by the README's command.
+
+    Tests read it; a test that changes it works on a copy (``smoke.copy_build``).
+    """
+    base = tmp_path_factory.getbasetemp()
+    return shared_build(base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base)

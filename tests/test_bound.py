@@ -138,7 +138,7 @@ def test_beyond_target_builds_the_bound_and_refuses_a_bad_threshold(tmp_path):
     import subprocess
     import sys
 
-    from test_workflow import copy_workflow
+    from smoke import copy_workflow
 
     work = copy_workflow(tmp_path)
 

@@ -215,7 +215,7 @@ def test_calibrated_model_without_the_inference_output_stops_naming_the_key(tmp_
     import subprocess
     import sys
 
-    from test_workflow import copy_workflow
+    from smoke import copy_workflow
 
     fresh = copy_workflow(tmp_path)
     out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", "model=calibrated"],

@@ -118,7 +118,7 @@ def workflow_globals(tmp_path_factory):
     from snakemake.settings.enums import Quietness
     from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, ResourceSettings
 
-    from test_workflow import copy_workflow
+    from smoke import copy_workflow
 
     work = copy_workflow(tmp_path_factory.mktemp("report"))
     with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:

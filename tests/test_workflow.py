@@ -1,11 +1,11 @@
-"""The Snakemake workflow on the smoke config, driven through the Snakemake API.
+"""The Snakemake workflow on the smoke config.
 
-A copy of the workflow runs in a temporary folder: full build, a second run that does
-nothing, a single-figure target that builds only what it needs, a parameter change that
-reruns only what depends on it, and a bad config that stops before anything is written.
+The full build is the session's shared one (``smoke_build``: the README's command on a copy of the
+workflow); on it, a second run that does nothing. In other copies: a single-figure target that builds only
+what it needs, a parameter change that reruns only what depends on it, and a bad config that stops before
+anything is written.
 """
 
-import shutil
 from pathlib import Path
 
 import pytest
@@ -15,9 +15,7 @@ from snakemake.settings.enums import Quietness
 from snakemake.settings.types import (ConfigSettings, DAGSettings, OutputSettings,
                                       ResourceSettings)
 
-from conftest import ROOT
-
-COPY = ["Snakefile", "workflow", "config", "src", "tests/config", "profiles"]
+from smoke import copy_build, copy_workflow
 
 
 def snakemake(workdir: Path, targets=(), configfiles=()) -> set[str]:
@@ -32,33 +30,16 @@ def snakemake(workdir: Path, targets=(), configfiles=()) -> set[str]:
     return {str(Path(f)) for f in updated}
 
 
-def copy_workflow(dest: Path) -> Path:
-    """A copy of the workflow, config and library in ``dest`` (no results)."""
-    for item in COPY:
-        src, dst = ROOT / item, dest / item
-        dst.parent.mkdir(parents=True, exist_ok=True)
-        if src.is_dir():
-            shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy(src, dst)
-    return dest
-
-
-@pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    return copy_workflow(tmp_path_factory.mktemp("workflow"))
-
-
-def test_single_figure_builds_only_what_it_needs(workdir):
-    built = snakemake(workdir, ["results/figures/fig2.pdf"])
+def test_single_figure_builds_only_what_it_needs(tmp_path):
+    built = snakemake(copy_workflow(tmp_path), ["results/figures/fig2.pdf"])
     assert "results/figures/fig2.pdf" in built and "results/strobe/pi.csv" in built
     assert "results/gates/bias1.csv" in built
     assert not {"results/figures/fig1.pdf", "results/figures/figS2.pdf", "results/strobe/pi2.csv",
                 "results/tables/scorecard.csv"} & built
 
 
-def test_full_build_then_nothing_to_do(workdir):
-    snakemake(workdir)
+def test_full_build_then_nothing_to_do(smoke_build):
+    workdir = smoke_build
     for name in ("fig1", "fig2", "figS2"):
         for ext in ("pdf", "png", "csv"):
             assert (workdir / f"results/figures/{name}.{ext}").stat().st_size > 0
@@ -70,8 +51,8 @@ def test_full_build_then_nothing_to_do(workdir):
     assert snakemake(workdir) == set()
 
 
-def test_parameter_change_reruns_only_dependents(workdir):
-    snakemake(workdir)
+def test_parameter_change_reruns_only_dependents(smoke_build, tmp_path):
+    workdir = copy_build(smoke_build, tmp_path)
     change = workdir / "phase.yaml"
     change.write_text(yaml.safe_dump({"stroboscopic": {"phase_step_deg": {"pi": 200.0}}}))
     built = snakemake(workdir, configfiles=[change])

@@ -6,7 +6,9 @@ import json
 import os
 import platform
 import tempfile
+import zipfile
 from contextlib import contextmanager
+from importlib import metadata
 from pathlib import Path
 from typing import Any
 
@@ -32,14 +34,11 @@ def atomic_path(path: str | Path):
 
 
 def versions() -> dict[str, str]:
-    """Versions of wahwah, Python and the numerical packages."""
-    import matplotlib
-    import qutip
-    import scipy
-
-    return {"wahwah": __version__, "python": platform.python_version(), "numpy": np.__version__,
-            "scipy": scipy.__version__, "qutip": qutip.__version__, "pandas": pd.__version__,
-            "matplotlib": matplotlib.__version__}
+    """Versions of wahwah, Python and the numerical packages (read from their metadata: importing QuTiP
+    costs seconds, and every job that writes a table calls this)."""
+    packages = ("numpy", "scipy", "qutip", "pandas", "matplotlib")
+    return {"wahwah": __version__, "python": platform.python_version(),
+            **{name: metadata.version(name) for name in packages}}
 
 
 def _jsonable(obj: Any):
@@ -79,8 +78,21 @@ def write_arrays(path: str | Path, meta: dict | None = None, **arrays: np.ndarra
     payload["_meta"] = np.array(json.dumps({"parameters": meta or {}, "versions": versions()},
                                            default=_jsonable))
     with atomic_path(path) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez_compressed(fh, **payload)
+        _savez_reproducible(tmp, payload)
+
+
+# numpy.savez stamps every member with the wall-clock time; a fixed stamp makes the bytes a function of the data
+_ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)
+
+
+def _savez_reproducible(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    """``numpy.savez_compressed`` with fixed member timestamps (same arrays, same bytes)."""
+    with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        for name, value in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=_ZIP_EPOCH)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            with archive.open(info, "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, np.asanyarray(value), allow_pickle=False)
 
 
 def read_arrays(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:

@@ -22,9 +22,15 @@ plt.rcParams.update({
 })
 
 
+# no creation date or software version in the files: the same data give the same bytes
+REPRODUCIBLE_METADATA = {"pdf": {"CreationDate": None, "Producer": None, "Creator": None},
+                         "png": {"Software": None}}
+
+
 def save(fig, pdf: str | Path, png: str | Path) -> None:
-    """Write a figure as PDF and PNG, each atomically, and close it."""
+    """Write a figure as PDF and PNG, each atomically, without timestamps, and close it."""
     for path in (pdf, png):
+        fmt = Path(path).suffix[1:]
         with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=Path(path).suffix[1:], bbox_inches="tight")
+            fig.savefig(tmp, format=fmt, bbox_inches="tight", metadata=REPRODUCIBLE_METADATA[fmt])
     plt.close(fig)
