@@ -2,7 +2,8 @@
 
 Each test interrupts the README's command (``snakemake --cores 2``, smoke config, ``profiles/default``) on a
 fresh copy of the workflow while jobs are running, runs the same command again, and compares every CSV, NPZ
-and JSON it built with the session's uninterrupted smoke build, byte for byte.
+and JSON it built with the session's uninterrupted smoke build, byte for byte (two uninterrupted runs in
+fresh folders are compared in test_workflow.py).
 """
 
 import os
@@ -74,8 +75,3 @@ def test_a_killed_job_fails_the_run_and_the_same_command_completes_it(smoke_buil
     resume(work)
     same_bytes(work, smoke_build)
 
-
-def test_two_fresh_runs_give_the_same_bytes(smoke_build, tmp_path):
-    work = copy_workflow(tmp_path)
-    resume(work)
-    same_bytes(work, smoke_build)

@@ -15,7 +15,7 @@ from snakemake.settings.enums import Quietness
 from snakemake.settings.types import (ConfigSettings, DAGSettings, OutputSettings,
                                       ResourceSettings)
 
-from smoke import copy_build, copy_workflow
+from smoke import content_files, copy_build, copy_workflow
 
 
 def snakemake(workdir: Path, targets=(), configfiles=()) -> set[str]:
@@ -30,12 +30,17 @@ def snakemake(workdir: Path, targets=(), configfiles=()) -> set[str]:
     return {str(Path(f)) for f in updated}
 
 
-def test_single_figure_builds_only_what_it_needs(tmp_path):
-    built = snakemake(copy_workflow(tmp_path), ["results/figures/fig2.pdf"])
+def test_single_figure_builds_only_what_it_needs_with_the_full_builds_bytes(tmp_path, smoke_build):
+    """One figure in a fresh folder: only its inputs are built, each CSV, NPZ and JSON byte-identical to the
+    session's full build in another fresh folder (no timestamps, no run-dependent content)."""
+    work = copy_workflow(tmp_path)
+    built = snakemake(work, ["results/figures/fig2.pdf"])
     assert "results/figures/fig2.pdf" in built and "results/strobe/pi.csv" in built
     assert "results/gates/bias1.csv" in built
     assert not {"results/figures/fig1.pdf", "results/figures/figS2.pdf", "results/strobe/pi2.csv",
                 "results/tables/scorecard.csv"} & built
+    mine, full = content_files(work), content_files(smoke_build)
+    assert len(mine) > 5 and not [k for k, v in mine.items() if full.get(k) != v]
 
 
 def test_full_build_then_nothing_to_do(smoke_build):

@@ -7,6 +7,7 @@ jobs whose code imports it (directly or through other modules).
 from __future__ import annotations
 
 import ast
+from functools import lru_cache
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
@@ -21,8 +22,15 @@ def module_file(name: str, root: Path = PACKAGE) -> Path | None:
     return root / "__init__.py" if not parts else None
 
 
-def imported_modules(path: Path) -> set[str]:
-    """Dotted ``wahwah`` modules imported by the file at ``path`` (``from wahwah.x import y``: x and x.y)."""
+def imported_modules(path: Path) -> frozenset[str]:
+    """Dotted ``wahwah`` modules imported by the file at ``path`` (``from wahwah.x import y``: x and x.y).
+
+    Parsed once per version of the file (the workflow asks for the closures of some sixty rules at parse time)."""
+    return _imported_modules(Path(path), Path(path).stat().st_mtime_ns)
+
+
+@lru_cache(maxsize=None)
+def _imported_modules(path: Path, mtime_ns: int) -> frozenset[str]:
     names = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "wahwah":
@@ -30,7 +38,7 @@ def imported_modules(path: Path) -> set[str]:
             names.update(f"{node.module}.{a.name}" for a in node.names)
         elif isinstance(node, ast.Import):
             names.update(a.name for a in node.names if a.name.split(".")[0] == "wahwah")
-    return names
+    return frozenset(names)
 
 
 def dependency_files(*names: str, root: Path = PACKAGE) -> list[Path]:
