@@ -87,18 +87,25 @@ def content_files(workdir: Path) -> dict[str, bytes]:
 
 
 def shared_build(base: Path) -> Path:
-    """The smoke workflow built once (across pytest-xdist workers) by the README's command; its folder."""
+    """The smoke workflow built once (across pytest-xdist workers) by the README's command; its folder.
+
+    A failed build fails every test that needs it with the same message (no worker builds it again).
+    """
     workdir = Path(os.environ.get("WAHWAH_SMOKE_DIR", base / "smoke-build")).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
+    failed = base / "smoke-build-failed.log"
     with open(base / "smoke-build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        if not (workdir / DONE).exists():
-            if workdir != ROOT:
+        if not (workdir / DONE).exists() and not failed.exists():
+            if not (workdir / "Snakefile").exists():
                 copy_workflow(workdir)
             out = run_readme_command(workdir)
-            if out.returncode != 0:
-                raise RuntimeError(f"smoke build failed in {workdir}:\n{out.stdout[-4000:]}")
-            (workdir / DONE).write_text("")
+            if out.returncode == 0:
+                (workdir / DONE).write_text("")
+            else:
+                failed.write_text(out.stdout[-4000:])
+    if failed.exists():
+        raise RuntimeError(f"the smoke build failed in {workdir}:\n{failed.read_text()}")
     return workdir
 
 
