@@ -33,7 +33,7 @@ def test_every_module_belongs_to_a_layer():
 @pytest.mark.parametrize("name,path", list(modules()), ids=lambda x: str(x))
 def test_no_module_imports_a_later_layer(name, path):
     rank = layer_of(name)
-    if name == "cli":  # the console command uses every layer but the figures
+    if name.split(".")[0] == "cli":  # the console command (a package) uses every layer but the figures
         assert not any(m.startswith("wahwah.figures") for m in imported_modules(path))
         return
     for imported in imported_modules(path):

@@ -42,7 +42,7 @@ rule landscape:
 rule landscape_optimum:
     input:
         landscape="results/landscape/bias{bias}_tg{tg}_{theta}.npz",
-        code=src("control/optima", "config/runconfig"),
+        code=src("control/design"),
     output:
         "results/landscape/optimum_bias{bias}_tg{tg}_{theta}.csv",
     params:
