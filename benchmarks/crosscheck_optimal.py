@@ -30,7 +30,8 @@ from qutip_qtrl.pulseoptim import create_pulse_optimizer
 
 from wahwah.control import optimal
 from wahwah.control.gates import gate_errors, rx, virtual_z
-from wahwah.control.landscape import drag_seed, fast_propagators, make_panel, train_leakage
+from wahwah.control.landscape import drag_seed, make_panel, train_leakage
+from wahwah.physics.batched import fast_propagators
 from wahwah.physics.device import load_device
 from wahwah.physics.propagate import reference_propagator
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, area_amplitude

@@ -128,7 +128,7 @@ def test_landscape_grid_must_contain_the_drag_column():
 
 
 def test_fast_propagators_match_the_magnus_chain_for_odd_steps_and_asymmetric_pulses():
-    from wahwah.control.landscape import fast_propagators
+    from wahwah.physics.batched import fast_propagators
     from wahwah.physics.propagate import pulse_propagators
     rng = np.random.default_rng(3)
     for tg in (16.1, 20.0):  # 81 steps (odd: a middle step) and 100
@@ -159,7 +159,7 @@ def test_state_train_equals_the_propagator_train():
 
 
 def test_boundary_beta_is_linear_between_the_outermost_calibrated_columns():
-    from wahwah.control.landscape import boundary_beta
+    from wahwah.experiments.measured_landscape import boundary_beta
     fm = np.array([0.0, 10.0, 20.0, 40.0])
     beta = np.array([[1.0, 5.0, 5.0, 2.0], [np.nan, 0.5, 9.0, 1.5], [np.nan, np.nan, np.nan, 1.0]])
     out = boundary_beta(fm, {"beta_ns": beta})
@@ -180,7 +180,7 @@ def test_measured_procedure(theta):
     A_theta at a given beta). The leakage itself has no such bound inside: the calibrated
     beta minimises Q_a's gate error, not Q_b's P2b, so the procedure's map may lie lower.
     """
-    from wahwah.control.landscape import measured_procedure
+    from wahwah.experiments.measured_landscape import measured_procedure
     settings = {**SETTINGS, "n_Am": 5, "n_fm": 6}
     pan = panel(theta=theta, n_Am=5, n_fm=6)
     Am, fm = grid_axes(settings)

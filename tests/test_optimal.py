@@ -9,7 +9,8 @@ import yaml
 
 from wahwah.control import optimal
 from wahwah.control.gates import gate_errors
-from wahwah.control.landscape import drag_seed, fast_propagators, make_panel, train_leakage
+from wahwah.control.landscape import drag_seed, make_panel, train_leakage
+from wahwah.physics.batched import fast_propagators
 from wahwah.physics.device import load_device
 from wahwah.physics.propagate import held_step_ns, node_times, reference_propagator
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, area_amplitude, sampled_waveform, zero_order_hold

@@ -12,8 +12,9 @@ import yaml
 from wahwah.cli import main
 from wahwah.config.devicefile import load_device_file
 from wahwah.control import optimal
-from wahwah.control.landscape import (delta_offsets, envelopes, grid_axes, landscape, leakage, make_panel, optimise,
+from wahwah.control.landscape import (delta_offsets, envelopes, grid_axes, landscape, leakage, make_panel,
                                       shifted_panel, worst_leakage)
+from wahwah.control.optimiser import optimise
 from wahwah.control.optima import optimum_row, robust_optimum
 from wahwah.physics.device import load_device, resolve
 from wahwah.physics.parameters import with_parameters

@@ -64,7 +64,7 @@ rule landscape_measured:
     input:
         landscape="results/landscape/bias{bias}_tg{tg}_{theta}.npz",
         device=RUN["device"],
-        code=LANDSCAPE_CODE,
+        code=src("experiments/measured_landscape"),
     output:
         "results/landscape/measured_bias{bias}_tg{tg}_{theta}.npz",
     params:

@@ -6,7 +6,7 @@ import time
 from common import logger
 from wahwah.physics.device import load_device
 from wahwah.io import read_arrays, write_arrays
-from wahwah.control.landscape import grid_axes, landscape, make_panel, measured_procedure
+from wahwah.control.landscape import grid_axes, landscape, make_panel
 
 log = logger(snakemake)
 p, wc = snakemake.params, snakemake.wildcards
@@ -16,6 +16,8 @@ meta = {"bias_point": int(wc.bias), "tg_ns": float(wc.tg), "theta": p.theta, "la
         "pulses": p.pulses, "numerics": p.numerics}
 start = time.perf_counter()
 if snakemake.rule == "landscape_measured":
+    from wahwah.experiments.measured_landscape import measured_procedure
+
     grid, _ = read_arrays(snakemake.input.landscape)
     Am, fm = grid.pop("Am"), grid.pop("fm_MHz")
     out = measured_procedure(panel, Am, fm, grid, p.procedure["n_phases"], log=log.info)

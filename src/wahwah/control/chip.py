@@ -34,10 +34,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
+from wahwah.control.batch_calibration import calibrate_stack
 from wahwah.control.gates import ANGLE_TOLERANCE, gate_errors, rotation_angles
-from wahwah.control.landscape import (Panel, calibrate_stack, drag_seed, envelopes, fast_propagators, grid_axes,
-                                      landscape, leakage, make_panel, optimise, point, train_leakage, valleys)
+from wahwah.control.landscape import (Panel, drag_seed, envelopes, grid_axes, landscape, leakage, make_panel, point,
+                                      train_leakage)
+from wahwah.control.optimiser import optimise, valleys
 from wahwah.control.optimal import node_grid, optimise as optimise_optimal, played
+from wahwah.physics.batched import fast_propagators
 from wahwah.physics.device import Device
 from wahwah.physics.propagate import node_times
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, MultiShape, has_area
@@ -107,7 +110,7 @@ def spectator_numbers(panel: Panel, design: Design) -> dict:
 
 def calibrate_shape(panel: Panel, shape, x0: float = 1.0, beta0: float | None = None) -> dict:
     """A_theta and beta of ``shape`` (its beta ignored) on the drive's gate by
-    :func:`wahwah.control.landscape.calibrate_stack` from x0 = A / A_est (A_est area-preserving) and beta0
+    :func:`wahwah.control.batch_calibration.calibrate_stack` from x0 = A / A_est (A_est area-preserving) and beta0
     (default the panel's beta_start_ns).
 
     Returns amplitude (rad/ns), x, beta_ns, gate_error, valid (angle within tolerance, gate error within the

@@ -136,7 +136,10 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
 
 @dataclass(frozen=True)
 class BatchCalibration:
-    """Result of a batched calibration (``landscape.calibrate_stack``) of B pulses (arrays of length B; u is (B, d, d))."""
+    """Result of a batched calibration (``batch_calibration.calibrate_stack``) of B pulses.
+
+    Arrays of length B; u is (B, d, d).
+    """
 
     x: np.ndarray
     beta_ns: np.ndarray

@@ -16,7 +16,9 @@ from __future__ import annotations
 import numpy as np
 
 from wahwah.control.gates import CalibrationError, calibrate
-from wahwah.control.landscape import MHZ_PER_RAD_NS, Panel, calibrated_point, envelopes, leakage, optimise
+from wahwah.control.landscape import Panel, envelopes, leakage
+from wahwah.control.optimiser import calibrated_point, optimise
+from wahwah.physics.pulses import MHZ_PER_RAD_NS
 
 NAN = float("nan")
 
@@ -73,7 +75,7 @@ def robust_optimum(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: dict,
                    max_evals: int, offsets_MHz, log=None) -> dict:
     """The Wah-Wah pulse of least worst case max_phi P2b over the delta offsets ``offsets_MHz`` (MHz).
 
-    :func:`wahwah.control.landscape.optimise` with the offsets, from the ``starts`` deepest valleys of the
+    :func:`wahwah.control.optimiser.optimise` with the offsets, from the ``starts`` deepest valleys of the
     worst-case map and from the nominal optimum of ``row`` (an :func:`optimum_row`; so its worst case is at
     most the nominal optimum's), under the row's gate-error cap. A :func:`point` dict with ``worst_P2b``.
     """

@@ -31,8 +31,8 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from wahwah.control.gates import gate_errors
-from wahwah.control.landscape import (INITIAL_STATES, Panel, delta_offsets, fast_propagators, shifted_panel,
-                                      train_leakage)
+from wahwah.control.landscape import INITIAL_STATES, Panel, delta_offsets, shifted_panel, train_leakage
+from wahwah.physics.batched import fast_propagators
 from wahwah.physics.model import DrivenTransmon
 from wahwah.physics.propagate import _A1, _A2, embed, held_step_ns, node_times, phase_rotation
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, HeldSamples, sampled_waveform, zero_order_hold

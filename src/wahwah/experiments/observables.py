@@ -164,8 +164,8 @@ def qa_phase_observables(setup: Setup, device: Device) -> dict[str, float]:
 def procedure_ends(setup: Setup, device: Device) -> dict[str, tuple[float, float]]:
     """theta -> the f_m (MHz) of the two columns whose calibrated beta the measured procedure interpolates.
 
-    As :func:`wahwah.control.landscape.boundary_beta` on the landscape's f_m grid at Table S3's A_m: the
-    outermost columns with a valid calibrated pulse (f_m = 0 has too little in-phase area at A_m = 0.9).
+    As :func:`wahwah.experiments.measured_landscape.boundary_beta` on the landscape's f_m grid at Table S3's
+    A_m: the outermost columns with a valid calibrated pulse (f_m = 0 has too little in-phase area at A_m = 0.9).
     A property of the pulse shapes; the inference finds it once, with the prior-centre device.
     """
     tg = float(setup.strobe["tg_ns"])

@@ -32,8 +32,9 @@ import numpy as np
 import pandas as pd
 
 from wahwah.control.gates import gate_errors
-from wahwah.control.landscape import Panel, fast_propagators, make_panel, train_leakage
+from wahwah.control.landscape import Panel, make_panel, train_leakage
 from wahwah.physics.awg import AWG, node_envelopes
+from wahwah.physics.batched import fast_propagators
 from wahwah.physics.device import Device
 from wahwah.physics.engine import open_system
 from wahwah.physics.model import f12_shift, frame_shifted
@@ -254,9 +255,9 @@ def optimal_pulses(device: Device, tables: dict[str, pd.DataFrame], bias_point: 
     """(rows of :data:`OPTIMAL_FIELDS`, their samples in the ``results/waveforms/`` columns) of the optimal pulse
     at each t_g and theta, seeded from the DRAG and Wah-Wah operating points (``tables`` by name, as
     :data:`FAMILIES` reads them); every number is computed from the exported samples as played. The basis is
-    clipped to the pulse's samples (:func:`wahwah.control.speed_map.optimal_basis`)."""
+    clipped to the pulse's samples (:func:`wahwah.control.speed_settings.optimal_basis`)."""
     from wahwah.control.optimal import optimise, peak_MHz, quality, waveform_table
-    from wahwah.control.speed_map import optimal_basis
+    from wahwah.control.speed_settings import optimal_basis
 
     rate = pulses["sample_rate_GSps"]
     rows, waves = [], []

@@ -30,7 +30,7 @@ def procedure_frame(keys: dict, simulated: dict, measured: dict, n_phases: dict)
     """Tidy rows (:data:`COLUMNS`) of one theta: the four maps of :data:`MAPS` on the grid.
 
     ``simulated``: arrays of :func:`wahwah.control.landscape.landscape` (with Am, fm_MHz);
-    ``measured``: those of :func:`wahwah.control.landscape.measured_procedure`;
+    ``measured``: those of :func:`wahwah.experiments.measured_landscape.measured_procedure`;
     ``n_phases``: {"panel": ..., "procedure": ...}. Pulse columns (beta, A_theta, gate
     error, valid) are those of the map's pulses; max_P2b is NaN where they are invalid.
     """
