@@ -22,11 +22,14 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from math import comb
+from typing import TYPE_CHECKING
 
 import numpy as np
-import qutip
 
 from wahwah.physics.device import Transmon
+
+if TYPE_CHECKING:  # annotations only: QuTiP is imported where it is used
+    import qutip
 
 NS_PER_US = 1e3
 
@@ -126,6 +129,7 @@ def collapse_operators(noise: Noise, levels: int) -> list[qutip.Qobj]:
     Relaxation l -> l-1 for l = 1, 2 with 1/T1 and 1/T1_21; higher levels (if kept)
     relax with the harmonic scaling l/T1. Dephasing sqrt(2 gamma_phi) n.
     """
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
     ops = []
     for l in range(1, levels):
         rate = {1: 1.0 / noise.T1_ns, 2: 1.0 / noise.T1_21_ns}.get(l, l / noise.T1_ns)

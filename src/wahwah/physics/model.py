@@ -10,11 +10,14 @@ Eq. (S-h) corrected so that every transition sits where the frequency table puts
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import qutip
 
 from wahwah.physics.device import TRANSMONS, TWO_PI, Device
+
+if TYPE_CHECKING:  # annotations only: QuTiP is imported where it is used
+    import qutip
 
 
 @dataclass(frozen=True)
@@ -73,6 +76,7 @@ def driven_pair(device: Device, drive: str, levels: int) -> dict[str, DrivenTran
 
 def two_transmon_operators(device: Device, drive: str, levels: int) -> tuple[qutip.Qobj, qutip.Qobj, qutip.Qobj]:
     """QuTiP (H0, Hx, Hy) of the full two-transmon Hamiltonian (Q_a first in the tensor)."""
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
     pair = driven_pair(device, drive, levels)
     eye = qutip.qeye(levels)
 

@@ -27,7 +27,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import qutip
 from scipy.linalg import expm
 
 from wahwah.physics.decoherence import Noise, collapse_operators
@@ -112,11 +111,13 @@ def transmon_propagator(device: Device, transmon: str, tones: list[Tone], levels
 
 
 def _liouvillian_drive(hx: np.ndarray, hy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
     return qutip.liouvillian(qutip.Qobj(hx)).full(), qutip.liouvillian(qutip.Qobj(hy)).full()
 
 
 def open_l0(device: Device, transmon: str, frame: str, levels: int, noise: Noise, detunings) -> np.ndarray:
     """L0 (M, D, D) of every member in the frame of carrier ``frame``: member m adds detunings[m] * n."""
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
     c_ops = collapse_operators(noise, levels)
     h0 = qutip.Qobj(np.diag(device.frame_energies(transmon, frame, levels)).astype(complex))
     n = qutip.Qobj(np.diag(number_operator(levels)))

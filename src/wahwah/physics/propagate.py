@@ -8,11 +8,15 @@ Arrays of shape (..., d, d); time in ns, energies in rad/ns.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import qutip
 
 from wahwah.physics.model import DrivenTransmon
 from wahwah.physics.pulses import Shape, rotate
+
+if TYPE_CHECKING:  # annotations only: QuTiP is imported where it is used
+    import qutip
 
 _C = np.sqrt(3.0) / 6.0
 _NODES = (0.5 - _C, 0.5 + _C)
@@ -114,6 +118,7 @@ def reference_propagator(h0: qutip.Qobj, hx: qutip.Qobj, hy: qutip.Qobj, shape: 
                          amplitude: float, phase_rad: float = 0.0, atol: float = 1e-12,
                          rtol: float = 1e-11) -> np.ndarray:
     """Slow direct integration with QuTiP's ODE solver (adaptive, tight tolerances)."""
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
 
     def coeff(which: int):
         def f(t):

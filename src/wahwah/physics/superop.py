@@ -14,7 +14,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import qutip
 from scipy.linalg import expm
 
 from wahwah.physics.decoherence import Noise, collapse_operators
@@ -42,6 +41,7 @@ class OpenTransmon:
 
 def open_transmon(op: DrivenTransmon, noise: Noise, detunings: np.ndarray) -> OpenTransmon:
     """Liouvillian pieces of ``op`` with ``noise``; member m adds detunings[m] * n to H."""
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
     d = op.levels
     c_ops = collapse_operators(noise, d)
     n = qutip.Qobj(np.diag(number_operator(d)))
@@ -123,6 +123,7 @@ def reference_superop(op: DrivenTransmon, noise: Noise, detuning: float, drive, 
 
     ``drive(t) -> (Omega_I, Omega_Q)`` in rad/ns, so explicit carrier terms can be tested.
     """
+    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
     n = qutip.Qobj(np.diag(number_operator(op.levels)))
 
     def coeff(which):
