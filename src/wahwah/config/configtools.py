@@ -26,7 +26,11 @@ def deep_merge(base: dict, update: dict) -> dict:
     return out
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
+# libyaml's parser where PyYAML was built with it (ten times faster: the workflow reads its configs at every parse)
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _UniqueKeyLoader(_SAFE_LOADER):
     """A safe YAML loader that refuses a key given twice in one mapping (PyYAML keeps the last silently)."""
 
     def construct_mapping(self, node, deep=False):
@@ -58,7 +62,7 @@ def load_yaml(path: str | Path, what: str = "file") -> dict:
 def load_schema(name: str) -> dict:
     """The packaged JSON schema ``name`` (``config`` or ``device``)."""
     text = resources.files("wahwah.config.schemas").joinpath(f"{name}.schema.yaml").read_text()
-    return yaml.safe_load(text)
+    return yaml.load(text, Loader=_SAFE_LOADER)
 
 
 def key_path(parts: Iterable[Any]) -> str:
@@ -130,7 +134,7 @@ def file_setting(parts: list, files: list[str], default: str) -> str:
     """The last of ``files`` whose YAML sets the key path ``parts`` (else ``default``)."""
     for path in reversed(files):
         try:
-            node: Any = yaml.safe_load(Path(path).read_text())
+            node: Any = yaml.load(Path(path).read_text(), Loader=_SAFE_LOADER)
         except (OSError, yaml.YAMLError):
             continue
         for part in parts:
