@@ -12,7 +12,8 @@ from wahwah.config.configtools import ConfigError
 from wahwah.config.runconfig import validate_run_config
 from wahwah.control.landscape import drag_seed, make_panel
 from wahwah.control.optimal import quality
-from wahwah.control.speed_map import bound, bound_settings, check_bound, check_threshold, probe_settings
+from wahwah.control.bound import bound
+from wahwah.control.speed_settings import bound_settings, check_bound, check_threshold, probe_settings
 from wahwah.experiments.robustness import FAMILIES, gate_error, max_P2b, optimal_pulses, slot_envelopes
 from wahwah.figures.quantum_speed_limit import limit_frame, plot_quantum_speed_limit
 from wahwah.physics.device import load_device

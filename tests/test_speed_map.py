@@ -14,8 +14,9 @@ import yaml
 from wahwah.config.configtools import ConfigError
 from wahwah.config.runconfig import validate_run_config
 from wahwah.control.landscape import drag_seed, make_panel, point
-from wahwah.control.speed_map import (bias_point_deltas, check_settings, chunk, delta_grid, detuned, evaluate_point,
-                                      probe_settings, pulse_settings, shortest, speed_map, table, tg_grid)
+from wahwah.control.speed_map import detuned, evaluate_point, shortest, speed_map, table
+from wahwah.control.speed_settings import (bias_point_deltas, check_settings, chunk, delta_grid, probe_settings,
+                                           pulse_settings, tg_grid)
 from wahwah.figures.speed_limit_map import map_frame
 from wahwah.physics.device import load_device
 

@@ -7,8 +7,8 @@
 # "Robustness and AWG realism"). The bound: the shortest t_g of DRAG, Wah-Wah and optimal control
 # at each threshold against delta, one job per chunk of delta values (config/README.md,
 # "Speed-limit map"):  snakemake --cores 2 beyond
-from wahwah.control.speed_map import (bound_settings, check_bound, chunk, delta_grid, probe_settings,
-                                      pulse_settings)
+from wahwah.control.speed_settings import (bound_settings, check_bound, chunk, delta_grid, probe_settings,
+                                           pulse_settings)
 from wahwah.experiments.robustness import FAMILIES
 
 BEYOND = RUN["beyond"]
@@ -69,7 +69,7 @@ rule optimal_pulses:
 rule bound_chunk:
     input:
         device=RUN["device"],
-        code=src("control/speed_map"),
+        code=src("control/bound"),
     output:
         "results/bound/chunk{chunk}.csv",
     wildcard_constraints:

@@ -4,8 +4,8 @@
 # concatenation and the figure. Not part of `rule all` unless speed_map.enabled (it costs
 # minutes; config/README.md, "Speed-limit map"):  snakemake --cores 2 speed_limit_map
 from wahwah.config.configtools import file_setting
-from wahwah.control.speed_map import (bias_point_deltas, check_settings, chunk, delta_grid, probe_settings,
-                                      pulse_settings)
+from wahwah.control.speed_settings import (bias_point_deltas, check_settings, chunk, delta_grid, probe_settings,
+                                           pulse_settings)
 
 SPEED_MAP = RUN["speed_map"]
 SPEED_MAP_BIAS_DELTAS = bias_point_deltas(DEVICE_RAW)

@@ -5,7 +5,7 @@ import time
 import pandas as pd
 
 from common import logger
-from wahwah.control.speed_map import bound
+from wahwah.control.bound import bound
 from wahwah.io import write_table
 from wahwah.physics.device import load_device
 

@@ -9,7 +9,9 @@ from wahwah.cli.common import (add_bias_point, add_config, add_device, add_theta
                                refuse, speed_limit_ns)
 from wahwah.config.configtools import ConfigError, file_setting, validate
 from wahwah.config.devicefile import load_device_file
-from wahwah.control.speed_map import bound, bound_settings, check_bound, check_threshold, probe_settings, pulse_settings
+from wahwah.control.bound import bound
+from wahwah.control.speed_settings import (bound_settings, check_bound, check_threshold, probe_settings,
+                                           pulse_settings)
 from wahwah.physics.device import resolve
 
 

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from wahwah.control.chip import DriveDesigns, design_drive, drives, recommend, spectator_numbers, transitions
-from wahwah.control.speed_map import probe_settings, pulse_settings
+from wahwah.control.speed_settings import probe_settings, pulse_settings
 from wahwah.experiments.observables import induced_phase_rad
 from wahwah.physics.device import Device
 
