@@ -7,4 +7,6 @@ rerun-triggers: [mtime, params, input, code]
 rerun-incomplete: true
 nolock: true
 printshellcmds: true
+# two cores: the greedy scheduler picks as well as the ILP one without solving a linear program per step
+scheduler: greedy
 report-stylesheet: workflow/report/style.css
