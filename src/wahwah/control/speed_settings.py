@@ -92,9 +92,9 @@ def optimal_basis(settings: dict, tg_ns: float, rate_GSps: float) -> dict:
 
 
 def bound_settings(run: dict) -> tuple[dict, dict]:
-    """(settings of :func:`bound`, its optimiser settings) of a validated run config: ``beyond.bound``'s grids,
-    thresholds, thetas and chunks with ``speed_map``'s bias point, search and landscape; ``optimal`` with
-    ``beyond.bound``'s max_iterations and random_starts."""
+    """(settings of :func:`wahwah.control.bound.bound`, its optimiser settings) of a validated run config:
+    ``beyond.bound``'s grids, thresholds, thetas and chunks with ``speed_map``'s bias point, search and landscape;
+    ``optimal`` with ``beyond.bound``'s max_iterations and random_starts."""
     b, sm = run["beyond"]["bound"], run["speed_map"]
     settings = {**{k: sm[k] for k in ("bias_point", "bias_point_deltas", "search", "landscape")},
                 **{k: b[k] for k in ("thresholds", "delta_MHz", "tg_ns", "thetas", "chunks")}}
