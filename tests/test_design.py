@@ -57,7 +57,8 @@ def test_robust_pulse_has_the_smaller_worst_case(robust_design):
     q = robust_design.robust_quality
     assert list(robust_design.robust_offsets_MHz) == [-2.0, 0.0, 2.0]
     assert q["robust"]["worst_P2b"] <= q["Wah-Wah"]["worst_P2b"] * (1 + 1e-9)
-    assert q["Wah-Wah"]["max_P2b"] <= q["Wah-Wah"]["worst_P2b"] and q["Wah-Wah"]["worst_P2b"] > 10 * q["Wah-Wah"]["max_P2b"]
+    nominal = q["Wah-Wah"]
+    assert nominal["max_P2b"] <= nominal["worst_P2b"] and nominal["worst_P2b"] > 10 * nominal["max_P2b"]
 
 
 def test_bad_family_is_refused():

@@ -1,5 +1,5 @@
-"""``wahwah chip``: the collision map of a chip of N transmons at one t_g (:func:`wahwah.experiments.chip.collision_map`):
-per drive the endangered neighbours and each design's leakage."""
+"""``wahwah chip``: the collision map of a chip of N transmons at one t_g
+(:func:`wahwah.experiments.chip.collision_map`): per drive the endangered neighbours and each design's leakage."""
 
 from __future__ import annotations
 

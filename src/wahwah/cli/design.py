@@ -156,7 +156,8 @@ def run(args) -> int:
     print(design_table(d))
     ratio = row["max_P2b_drag"] / row["max_P2b_opt"] if row["max_P2b_opt"] > 0 else float("inf")
     print(f"  Wah-Wah / DRAG leakage: 1/{ratio:.3g}; gate-error cap {row['gate_error_cap']:.3g}; "
-          f"landscape {int(d.grid['valid'].sum())}/{d.grid['valid'].size} valid points in {seconds['landscape']:.1f} s, "
+          f"landscape {int(d.grid['valid'].sum())}/{d.grid['valid'].size} valid points in "
+          f"{seconds['landscape']:.1f} s, "
           f"optimiser ({land['optimiser_starts']} valley start(s){' + Table S3' if d.paper else ''}) "
           f"{seconds['optimum']:.1f} s")
     if d.robust is not None:
