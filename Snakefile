@@ -14,6 +14,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/decoherence.smk"
 include: "workflow/rules/leakage.smk"
 include: "workflow/rules/rb.smk"
+include: "workflow/rules/protocol.smk"
 include: "workflow/rules/readout.smk"
 include: "workflow/rules/qpt.smk"
 # The inference stage fits the supplement's model; with `model: calibrated` every stage runs on its

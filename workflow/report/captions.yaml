@@ -226,6 +226,17 @@ figures:
       and with ideal gates plus decoherence (the decoherence limit). It shows which RB numbers
       leakage sets and which the Table S2 coherence sets.
 
+  rb_leakage_rates:
+    shows: every RB fit's EPS and asymptote against the gate set's exact values
+    caption: >-
+      Estimator-free ground truth beside every RB fit (t_g = {rb_main_tg} ns, the first Pauli set, every
+      t_s): the fitted EPS of the paper's leakage form (filled) and of the stage's selected fit (open),
+      95 % bootstrap intervals, against eps_exact = (1 - |λ_dep|)/2, what (1 - e^-α)/2 returns if the fit
+      identifies α exactly; λ_dep is the decay eigenvalue of the step channel averaged over the random
+      gates exactly as the sequences draw them (the other transmon's pulses, buffers and virtual Zs
+      included). Right: the fitted asymptote A against the one the averaged channel predicts. The leakage
+      and seepage rates L1, L2 per step are in rb_leakage_rates.csv.
+
   rb_noise:
     shows: Q_b EPS vs τ_c; the fitted τ_c
     caption: >-
