@@ -140,6 +140,7 @@ rule scorecard_decoherence:
 
 localrules:
     fig_decoherence,
+    scorecard_decoherence,
 
 
 SCORECARD_PARTS.append("results/tables/scorecard/decoherence.csv")

@@ -50,5 +50,11 @@ rule gates_table:
         "../scripts/concat_tables.py"
 
 
+# seconds of work: they run beside Snakemake, never through a cluster's queue
+localrules:
+    device_model,
+    gates_table,
+
+
 ALL_TARGETS.extend(["results/tables/gates.csv"])
 ALL_TARGETS.extend(expand("results/waveforms/bias{bias}.csv", bias=BIAS_POINTS))

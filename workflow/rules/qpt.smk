@@ -100,6 +100,7 @@ rule scorecard_qpt:
 localrules:
     fig_qpt,
     qpt_tables,
+    scorecard_qpt,
 
 
 SCORECARD_PARTS.append("results/tables/scorecard/qpt.csv")

@@ -219,6 +219,8 @@ rule scorecard_rb:
 
 localrules:
     fig_rb,
+    rb_tables,
+    scorecard_rb,
 
 
 SCORECARD_PARTS.append("results/tables/scorecard/rb.csv")

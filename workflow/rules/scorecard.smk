@@ -38,6 +38,7 @@ rule scorecard:
 
 localrules:
     scorecard,
+    scorecard_foundation,
 
 
 ALL_TARGETS.append("results/tables/scorecard.csv")
