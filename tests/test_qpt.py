@@ -141,3 +141,34 @@ def test_compensated_induced_phase_leaves_the_identity(ideal_chain):
         r = invert_lsq(out["populations"][:, 0].mean(axis=0) @ BETA.T, DESIGN)
         np.testing.assert_allclose(r, exact, atol=1e-9)
         assert (abs(f_gate(r) - 1) < 1e-9) == identity
+
+
+def test_pre_rotation_populations_match_the_propagated_rotations(device):
+    """The fast path (shared 01 pi head, last pulse into populations, jumps folded into the weights) gives
+    the populations of propagating every pre-rotation in full, on a noisy Q_b with a telegraph ensemble."""
+    from wahwah.experiments.qpt import _Trunk, pre_rotated_populations
+    from wahwah.physics.engine import Batch
+
+    system = open_system(device, OPEN_LEVELS, DT_NS, 1.0, 1e-3, correlation_time_us={"qb": 2.0},
+                         telegraph_states=4)
+    assert system.jumps["qb"] is not None
+    gates = {}
+    for kind, carrier in (("01", "qb"), ("12", "qb12")):
+        for theta, angle in (("pi", np.pi), ("pi/2", np.pi / 2)):
+            u = np.eye(3, dtype=complex)
+            block = slice(0, 2) if kind == "01" else slice(1, 3)
+            u[block, block] = ideal_gate(PULSE, 0.0, angle)
+            gates[(kind, theta)] = ideal_gate_superops(system, carrier, u, 16.0)
+    pulses = TransmonPulses("qb", gates, {("01", "pi"): 0.3, ("01", "pi/2"): -0.2, ("12", "pi"): 0.1,
+                                          ("12", "pi/2"): 0.05})
+    ground = np.zeros(system.levels)
+    ground[0] = 1.0
+    batch = Batch(system, "qb", ground, 3)
+    batch.pulse(gates[("01", "pi/2")], np.array([0.0, 0.7, 2.0]))
+    batch.idle(53.0)
+    trunk = _Trunk(batch, np.arange(3), np.array([0.1, -0.4, 1.3]))
+    fast = pre_rotated_populations(trunk, pulses)
+    for steps, got in zip(PRE_ROTATIONS.values(), fast):
+        b, _ = trunk.rotate(pulses, steps)
+        np.testing.assert_allclose(got, b.populations(), atol=1e-13)
+    assert np.ptp([f[:, 1].mean() for f in fast]) > 0.1  # the rotations do differ

@@ -7,7 +7,6 @@ F2 = (R43 + R54)/2 and F_gate = (F1 + F2 + 1)/3.
 
 from __future__ import annotations
 
-import cvxpy as cp
 import numpy as np
 
 from wahwah.experiments.qpt import qpt_bases
@@ -22,8 +21,9 @@ def transfer_matrix(channel: np.ndarray, levels: int) -> np.ndarray:
 
 
 def f1_f2(r: np.ndarray) -> tuple[float, float]:
-    """(F1, F2) of a transfer matrix (supplement, Eq. F_gate = (F1 + F2 + 1)/3)."""
-    return 0.5 * (r[0, 0] + r[1, 1] - r[2, 0] - r[2, 1]), 0.5 * (r[3, 2] + r[4, 3])
+    """(F1, F2) of a transfer matrix (supplement, Eq. F_gate = (F1 + F2 + 1)/3); of each if r is (..., 9, 4)."""
+    return (0.5 * (r[..., 0, 0] + r[..., 1, 1] - r[..., 2, 0] - r[..., 2, 1]),
+            0.5 * (r[..., 3, 2] + r[..., 4, 3]))
 
 
 def f_gate(r: np.ndarray) -> float:
@@ -34,13 +34,13 @@ def f_gate(r: np.ndarray) -> float:
 
 def leaked(r: np.ndarray) -> float:
     """Population outside the qubit subspace for a qubit input, averaged over the six cardinal states: (R31 + R32)/2."""
-    return 0.5 * (r[2, 0] + r[2, 1])
+    return 0.5 * (r[..., 2, 0] + r[..., 2, 1])
 
 
 def exact_transfer_matrix(outputs: np.ndarray) -> np.ndarray:
-    """R (9, 4) from the outputs (4, d, d) of the input basis P2_q: R_pq = Tr(P3_p E(P2_q))."""
+    """R (..., 9, 4) from the outputs (..., 4, d, d) of the input basis P2_q: R_pq = Tr(P3_p E(P2_q))."""
     _, p3 = qpt_bases(outputs.shape[-1])
-    return np.real(np.einsum("pij,qji->pq", np.array(p3), outputs))
+    return np.real(np.einsum("pij,...qji->...pq", np.array(p3), outputs))
 
 
 def design_matrix(beta: np.ndarray, preparations: list[np.ndarray], pre_rotations: list[np.ndarray]) -> np.ndarray:
@@ -83,20 +83,39 @@ def choi_transfer(choi: np.ndarray) -> np.ndarray:
 def invert_cptp(voltages: np.ndarray, design: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Least squares over completely positive, trace-preserving qubit -> qutrit channels (cvxpy, Clarabel).
 
-    Returns (R (9, 4), Choi matrix J (6, 6)) with J >= 0 and Tr_out J = 1_2.
+    Returns (R (9, 4), Choi matrix J (6, 6)) with J >= 0 and Tr_out J = 1_2. The cone program of a
+    design matrix is built once (the voltages are its parameter), so repeated inversions skip cvxpy's
+    canonicalisation.
     """
-    j = cp.Variable((6, 6), hermitian=True)
-    maps = _transfer_maps()
-    # Re Tr(A J) = <Re A^T, Re J> + <Im A^T, Im J>... written as a linear map on J's entries
-    flat = np.array([m.T.reshape(-1) for m in maps])  # Tr(A J) = sum_ij A_ji J_ij
-    r = cp.real(flat @ cp.vec(j, order="C"))
-    keep = [np.kron(np.eye(2), np.eye(3)[k:k + 1]) for k in range(3)]  # (2, 6): I_2 (x) <k|
-    partial = sum(k @ j @ k.T for k in keep)
-    problem = cp.Problem(cp.Minimize(cp.sum_squares(design @ r - voltages.reshape(-1))),
-                         [j >> 0, partial == np.eye(2)])
+    import cvxpy as cp  # here, not at import: the other estimators and their importers do without it
+
+    problem, j, v = _cptp_problem(design)
+    v.value = np.asarray(voltages, float).reshape(-1)
     problem.solve(solver=cp.CLARABEL, tol_gap_abs=1e-9, tol_gap_rel=1e-9, tol_feas=1e-9, max_iter=500)
     choi = np.asarray(j.value)
     return choi_transfer(choi), choi
+
+
+_CPTP_PROBLEMS: dict = {}
+
+
+def _cptp_problem(design: np.ndarray):
+    """(problem, Choi variable, voltage parameter) of the CPTP least squares for ``design`` (memoised)."""
+    import cvxpy as cp
+
+    key = (design.shape, design.tobytes())
+    if key not in _CPTP_PROBLEMS:
+        j = cp.Variable((6, 6), hermitian=True)
+        v = cp.Parameter(design.shape[0])
+        # Re Tr(A J) = <Re A^T, Re J> + <Im A^T, Im J>... written as a linear map on J's entries
+        flat = np.array([m.T.reshape(-1) for m in _transfer_maps()])  # Tr(A J) = sum_ij A_ji J_ij
+        r = cp.real(flat @ cp.vec(j, order="C"))
+        keep = [np.kron(np.eye(2), np.eye(3)[k:k + 1]) for k in range(3)]  # (2, 6): I_2 (x) <k|
+        partial = sum(k @ j @ k.T for k in keep)
+        problem = cp.Problem(cp.Minimize(cp.sum_squares(design @ r - v)), [j >> 0, partial == np.eye(2)])
+        _CPTP_PROBLEMS.clear()  # one design per job: keep only the latest
+        _CPTP_PROBLEMS[key] = (problem, j, v)
+    return _CPTP_PROBLEMS[key]
 
 
 def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_cal: np.ndarray, shots: int,
@@ -115,7 +134,7 @@ def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_c
     volts = readout.sample(populations, shots, rng)  # per sequence: (n_seq, n_t, n_V, n_U, 2)
     n_seq = volts.shape[0]
     idx = rng.integers(0, n_seq, size=(resamples, n_seq))
-    exact = np.array([[exact_transfer_matrix(c) for c in per_t] for per_t in channel_out])  # (n_seq, n_t, 9, 4)
+    exact = exact_transfer_matrix(channel_out)  # (n_seq, n_t, 9, 4)
     rows = []
     for t in range(volts.shape[1]):
         v = volts[:, t].mean(axis=0)
@@ -127,7 +146,7 @@ def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_c
             f1, f2 = f1_f2(r)
             lo = hi = np.nan
             if boot is not None:
-                lo, hi = np.quantile([f_gate(b) for b in boot], [0.025, 0.975])
+                lo, hi = np.quantile(f_gate(boot), [0.025, 0.975])
             rows.append({"t_index": t, "estimator": name, "R": r, "F1": f1, "F2": f2, "F_gate": f_gate(r),
                          "F_gate_ci_low": lo, "F_gate_ci_high": hi, "P_leak": leaked(r)})
     return rows

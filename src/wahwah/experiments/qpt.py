@@ -122,6 +122,26 @@ class _Trunk:
         return b, frame
 
 
+def pre_rotated_populations(trunk: _Trunk, pulses: TransmonPulses) -> list[np.ndarray]:
+    """Populations (n, d) after each pre-rotation V_m (:data:`PRE_ROTATIONS` order) of the trunk's states.
+
+    Each distinct head of the rotations (all but the last pulse: none, or the 01 pi of the five
+    two-pulse ones) is propagated once, and the last pulse only into populations
+    (``Batch.pulse_populations``): the same numbers as ``rotate`` then ``populations``, to rounding.
+    """
+    heads, out = {(): (trunk.batch, trunk.frame_b)}, []
+    for steps in PRE_ROTATIONS.values():
+        if not steps:
+            out.append(trunk.batch.populations())
+            continue
+        if steps[:-1] not in heads:
+            heads[steps[:-1]] = trunk.rotate(pulses, steps[:-1])
+        batch, frame = heads[steps[:-1]]
+        kind, theta, phase = steps[-1]
+        out.append(batch.pulse_populations(pulses.gates[_key(kind, theta)], phase + frame))
+    return out
+
+
 def _qa_frames(train: QaTrain, j: int, frame_a: np.ndarray) -> np.ndarray:
     """Q_a's frame (per sequence) after its j-th pulse: its own virtual Z and the Pauli virtual Zs."""
     s, k, half = train.sequences, (j + 1) // 2, j % 2 == 1
@@ -177,9 +197,7 @@ def simulate_qpt(system: OpenSystem, pulses: TransmonPulses | None, t_idle_ns: n
         here = [trunk.after_idle(tg + t_i) for trunk in trunks]  # branches: the trunk goes on with Q_a's pulses
         if pulses is not None:
             per_v = []
-            for steps in PRE_ROTATIONS.values():
-                b, _ = here[1].rotate(pulses, steps)
-                p = b.populations()
+            for p in pre_rotated_populations(here[1], pulses):
                 p = np.concatenate([p[:, : levels_out - 1], p[:, levels_out - 1:].sum(axis=1, keepdims=True)], axis=1)
                 per_v.append(p.reshape(n_seq, n_prep, levels_out))
             pops.append(np.stack(per_v, axis=1))

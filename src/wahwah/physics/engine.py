@@ -349,6 +349,23 @@ class Batch:
         d = self.system.levels
         return np.real(np.einsum("m,nmi->ni", self.system.weights[self.transmon], self.v[:, :, :: d + 1]))
 
+    def pulse_populations(self, gate: GateSuperops, phase_rad: np.ndarray) -> np.ndarray:
+        """The populations (n, d) that ``pulse(gate, phase_rad)`` then ``populations()`` would give; the state is kept.
+
+        Exact reassociation: the drive phase leaves populations unchanged (only the phase
+        conjugation of the input remains), only the d population rows of the superoperator are
+        applied, and the jumps after the pulse fold into the weights.
+        """
+        k, d = self.transmon, self.system.levels
+        angle = np.asarray(phase_rad, dtype=float) + gate.offsets[k] * self.t
+        p_conj = np.exp(-1j * np.multiply.outer(angle, self._phase_diff))[:, None, :]  # (n, 1, D^2)
+        half = self.system.jump(k, gate.tg_ns / 2)
+        w = self.system.weights[k] if half is None else self.system.weights[k] @ half
+        v = self.v if half is None else half @ self.v
+        rows = w[:, None, None] * gate.superops[k][:, :: d + 1, :]  # (M, d, D^2)
+        n, m, dd = v.shape
+        return np.real((p_conj * v).reshape(n, m * dd) @ rows.transpose(0, 2, 1).reshape(m * dd, d))
+
 
 def system_from_settings(device: Device, numerics: dict, settings: dict) -> OpenSystem:
     """The open system of a run: ``settings`` is the config's ``decoherence`` section."""
