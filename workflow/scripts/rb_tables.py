@@ -3,7 +3,7 @@
 import pandas as pd
 
 from common import logger
-from wahwah.analysis.rb import extrapolations
+from wahwah.analysis.rb_tables import extrapolations
 from wahwah.io import write_table
 
 log = logger(snakemake)

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from wahwah.analysis.rb import select_case
+from wahwah.analysis.rb_tables import select_case
 
 NAMES = {"qa": r"$Q_a$", "qb": r"$Q_b$"}
 ENVELOPES = {"drag": "DRAG", "wahwah": "Wah-Wah"}
