@@ -126,6 +126,19 @@ rb:                             # randomized benchmarking, Figs. 3 and S4 (confi
     target_eps: 0.004           # Q_b minimal standard-RB EPS, t_s = 36 ns (Fig. 3b): consumed by the fit
 
 qpt:                            # process tomography of idling Q_b, Figs. 4 and S5 (config/README.md, "QPT")
+protocol:                       # the paper's RB protocol repeated with fresh seeds (config/README.md, "protocol")
+  cases: [qb_alternating_drag, qb_alternating_wahwah_paper, qb_standard, qa_standard]   # at rb's main t_g, shortest t_b
+  pauli_sets: [experiment]      # the default run's study: 20 repeats of 40 sequences
+  repeats: 20
+  shots: [1000]                 # single shots per sequence and data point (readout-corrected; the paper gives none)
+  bootstrap_resamples: 50       # per repeat, for its 95 % interval (its coverage of the exact eps)
+  seed: 19
+  full:                         # target `protocol`
+    enabled: false              # true: rule all builds it too
+    repeats: 200
+    pauli_sets: [experiment, corrected]
+    shots: [200, 1000, 5000]
+
   gate_times_ns: [16, 20, 24]   # t_g of the Q_a RB pulses during the idle (each in rb.gate_times_ns)
   t_idle_us: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
   tb_ns: 2.0                    # buffer after each Q_a pulse (back-to-back RB pulses, as in the paper)

@@ -23,6 +23,11 @@ rb:                             # reduced RB: 8 sequences, 3 + 2 step times, sho
   bootstrap_resamples: 20
   extrapolation_points: 3
   noise_fit: {correlation_times_us: [0.95, 1.0, 1.25, 2.0], target_eps: 0.005}   # inside the reduced scan
+protocol:                       # two repeats, every rule of the target protocol in rule all
+  repeats: 2
+  shots: [100]
+  bootstrap_resamples: 10
+  full: {enabled: true, repeats: 2, pauli_sets: [experiment], shots: [100, 400]}
 qpt:                            # reduced tomography: 4 sequences, 3 idle times
   gate_times_ns: [16]
   t_idle_us: [0.0, 0.2, 0.4]

@@ -231,11 +231,29 @@ figures:
     caption: >-
       Estimator-free ground truth beside every RB fit (t_g = {rb_main_tg} ns, the first Pauli set, every
       t_s): the fitted EPS of the paper's leakage form (filled) and of the stage's selected fit (open),
-      95 % bootstrap intervals, against eps_exact = (1 - |λ_dep|)/2, what (1 - e^-α)/2 returns if the fit
+      95 % bootstrap intervals, against eps_exact = (1 - abs(λ_dep))/2, what (1 - e^-α)/2 returns if the fit
       identifies α exactly; λ_dep is the decay eigenvalue of the step channel averaged over the random
       gates exactly as the sequences draw them (the other transmon's pulses, buffers and virtual Zs
       included). Right: the fitted asymptote A against the one the averaged channel predicts. The leakage
       and seepage rates L1, L2 per step are in rb_leakage_rates.csv.
+
+  estimator_distribution:
+    shows: the paper's RB estimator over repeated virtual experiments
+    caption: >-
+      The paper's RB protocol run again with fresh seeds ({protocol_repeats} repeats per case, t_g =
+      {rb_main_tg} ns, shortest t_s): {rb_trains} π/2 trains × {rb_randomisations} Pauli randomisations
+      spanning {rb_span} µs, the stage's N grid, {protocol_shots} single shots per sequence and data point
+      (readout-corrected), the paper's forms fitted as the stage fits them. Histograms of the fitted EPS (the
+      paper's estimator filled: the leakage form for Q_b with Q_a DRAG, the standard form otherwise), the
+      paper's value (solid), the gate set's exact eps (dashed, rb_leakage_rates) and the percentile at which
+      the paper's value falls. Percentiles, biases, interval coverage and the fractions of fits with A on a
+      bound or the two rates exchanged are in estimator_summary.csv; the scorecard's sampling_percentile.
+
+  estimator_distribution_full:
+    shows: the full study of the paper's RB estimator (target protocol)
+    caption: >-
+      As estimator_distribution, for the target protocol: protocol.full repeats per case and Pauli set and
+      several shot counts (the figure shows the first Pauli set and shot count; every one is in the table).
 
   rb_noise:
     shows: Q_b EPS vs τ_c; the fitted τ_c

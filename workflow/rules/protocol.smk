@@ -79,3 +79,130 @@ localrules:
 
 ALL_TARGETS.extend(["results/tables/rb_leakage_rates.csv", "results/rb/exact_decays.csv"])
 ALL_TARGETS.extend(expand("results/figures/rb_leakage_rates.{ext}", ext=["pdf", "png", "csv"]))
+
+
+# §2: the paper's protocol repeated. Variant `run` (the default run, protocol.repeats) and `full` (target
+# `protocol`, protocol.full); both at the RB stage's main t_g and shortest t_b of each case.
+PROTO = RUN["protocol"]
+PROTO_VARIANTS = {"run": {"repeats": PROTO["repeats"], "pauli_sets": PROTO["pauli_sets"], "shots": PROTO["shots"]},
+                  "full": PROTO["full"]}
+PROTO_TG = f"{RB_MAIN_TG:g}"
+
+
+def protocol_jobs(variant):
+    v = PROTO_VARIANTS[variant]
+    return expand(f"results/protocol/{variant}/{{case}}_{{pauli}}.csv", case=PROTO["cases"], pauli=v["pauli_sets"])
+
+
+rule protocol_repeat:
+    input:
+        correlation=NOISE_FIT,
+        gates=f"results/rb/gates/tg{PROTO_TG}.csv",
+        coupling=RB_COUPLING,
+        exact=f"results/rb/exact/tg{PROTO_TG}_{{pauli}}.csv",
+        code=src("experiments/protocol", "analysis/protocol", "experiments/virtualz"),
+    output:
+        "results/protocol/{variant}/{case}_{pauli}.csv",
+    wildcard_constraints:
+        variant="run|full",
+        case="|".join(PROTO["cases"]),
+    params:
+        device=RUN["device"],
+        overrides=RUN["device_overrides"],
+        numerics=RUN["numerics"],
+        settings=DEC,
+        rb=RB,
+        protocol={k: v for k, v in PROTO.items() if k != "full"},
+        tg=RB_MAIN_TG,
+        repeats=lambda wc: PROTO_VARIANTS[wc.variant]["repeats"],
+        shots=lambda wc: PROTO_VARIANTS[wc.variant]["shots"],
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    log:
+        "results/logs/protocol/{variant}_{case}_{pauli}.log",
+    benchmark:
+        "results/benchmarks/protocol_{variant}_{case}_{pauli}.tsv"
+    script:
+        "../scripts/protocol_repeat.py"
+
+
+rule protocol_tables_run:
+    input:
+        repeats=protocol_jobs("run"),
+        code=src("analysis/protocol"),
+    output:
+        distribution="results/tables/estimator_distribution.csv",
+        summary="results/tables/estimator_summary.csv",
+    params:
+        protocol=PROTO,
+        repeats=PROTO_VARIANTS["run"]["repeats"],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    log:
+        "results/logs/protocol/tables_run.log",
+    script:
+        "../scripts/protocol_tables.py"
+
+
+use rule protocol_tables_run as protocol_tables_full with:
+    input:
+        repeats=protocol_jobs("full"),
+        code=src("analysis/protocol"),
+    output:
+        distribution="results/protocol/full/estimator_distribution.csv",
+        summary="results/protocol/full/estimator_summary.csv",
+    params:
+        protocol=PROTO,
+        repeats=PROTO_VARIANTS["full"]["repeats"],
+    log:
+        "results/logs/protocol/tables_full.log",
+
+
+rule fig_estimator_distribution:
+    input:
+        distribution=lambda wc: ("results/tables" if wc.fig == "estimator_distribution"
+                                 else "results/protocol/full") + "/estimator_distribution.csv",
+        code=src("figures/protocol"),
+    output:
+        pdf="results/figures/{fig}.pdf",
+        png="results/figures/{fig}.png",
+        csv="results/figures/{fig}.csv",
+    wildcard_constraints:
+        fig="estimator_distribution|estimator_distribution_full",
+    params:
+        shots=lambda wc: PROTO_VARIANTS["run" if wc.fig == "estimator_distribution" else "full"]["shots"][0],
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    log:
+        "results/logs/figures/{fig}.log",
+    script:
+        "../scripts/fig_estimator_distribution.py"
+
+
+localrules:
+    fig_estimator_distribution,
+
+
+PROTOCOL_FULL = ["results/protocol/full/estimator_distribution.csv", "results/protocol/full/estimator_summary.csv"]
+PROTOCOL_FULL += expand("results/figures/estimator_distribution_full.{ext}", ext=["pdf", "png", "csv"])
+
+
+rule protocol:
+    input:
+        PROTOCOL_FULL,
+
+
+localrules:
+    protocol,
+
+
+ALL_TARGETS.extend(["results/tables/estimator_distribution.csv", "results/tables/estimator_summary.csv"])
+ALL_TARGETS.extend(expand("results/figures/estimator_distribution.{ext}", ext=["pdf", "png", "csv"]))
+if PROTO["full"]["enabled"]:
+    ALL_TARGETS.extend(PROTOCOL_FULL)

@@ -204,6 +204,7 @@ rule scorecard_rb:
         eps="results/tables/rb_eps.csv",
         extrapolation="results/tables/rb_extrapolation.csv",
         noise_fit="results/decoherence/correlation_time.json",
+        sampling="results/tables/estimator_summary.csv",  # the paper's protocol repeated (protocol.smk)
         code=src("report/scorecard"),
     output:
         "results/tables/scorecard/rb.csv",

@@ -115,6 +115,11 @@ def check_rb(cfg: dict, table: dict, fail) -> None:
     if rb["span_us"] > cfg["decoherence"]["t_max_us"]:
         fail(["rb", "span_us"], f"must not exceed decoherence.t_max_us = {cfg['decoherence']['t_max_us']} "
              "(the noise ensemble is exact up to that time)")
+    for i, case in enumerate(cfg["protocol"]["cases"]):
+        params = case.rsplit("_", 1)[1] if "_wahwah_" in case else None
+        if params and params not in rb["wahwah_parameters"]:
+            fail(["protocol", "cases", i], f"{case} needs '{params}' in rb.wahwah_parameters "
+                 f"{rb['wahwah_parameters']}; allowed: a case whose pulses the RB stage calibrates")
 
 
 def check_qpt(cfg: dict, fail) -> None:

@@ -103,12 +103,13 @@ class Run:
 
 def simulate_rb(system: OpenSystem, sequences: dict[str, Sequences], pulses: dict[str, PulsePair],
                 tb_ns: float, n_points: np.ndarray, compensation: dict | None = None,
-                order: tuple[str, ...] | None = None) -> RBResult:
+                order: tuple[str, ...] | None = None, transmons: tuple[str, ...] = TRANSMONS) -> RBResult:
     """RB of the carriers in ``sequences`` (one: standard, two: alternating in ``order``).
 
     ``sequences[c]``: the sequences of carrier c (all the same count and n_max);
     ``pulses[c]``: its pulses; ``compensation[(spectator, driven, theta)]``: alpha in rad;
-    ``n_points``: the N of the data points (0 <= N <= n_max).
+    ``n_points``: the N of the data points (0 <= N <= n_max); ``transmons``: the ones simulated
+    (each evolves on its own: leaving one out changes nothing of the others).
     """
     order = tuple(order or sequences)
     n = next(iter(sequences.values())).n_sequences
@@ -116,6 +117,7 @@ def simulate_rb(system: OpenSystem, sequences: dict[str, Sequences], pulses: dic
     tg = pulses[order[0]].pi.tg_ns
     gap = tb_ns if len(order) == 1 else (tb_ns - tg) / 2
     run = Run(system, sequences, pulses, compensation or {}, n)
+    run.batch = {k: run.batch[k] for k in transmons}
 
     def slot(r: Run, role: str, k: int) -> None:
         for c in order:
@@ -152,7 +154,7 @@ def sweep(run: Run, slot, n_points: np.ndarray, n_max: int, sequences: dict[str,
         slot(run, "pauli", k)
     idx = np.array(points)
     return RBResult(idx, {t: np.stack(v, axis=1) for t, v in pops.items()},
-                    {c: sequences[c].ideal_level[:, idx] for c in sequences})
+                    {c: sequences[c].ideal_level[:, idx] for c in sequences if c in run.batch})
 
 
 def data_points(n_max: int, count: int) -> np.ndarray:

@@ -129,6 +129,7 @@ def caption_values(run: dict, rb_main_tg="?", rb_s4_tg="?") -> dict[str, str]:
         "rb_trains": _num(cfg("rb", "trains")), "rb_randomisations": _num(cfg("rb", "randomisations")),
         "rb_sequences": _num(times("rb", "trains") * times("rb", "randomisations")),
         "rb_span": _num(cfg("rb", "span_us")), "rb_bootstrap": _num(cfg("rb", "bootstrap_resamples")),
+        "protocol_repeats": _num(cfg("protocol", "repeats")), "protocol_shots": _nums(cfg("protocol", "shots")),
         "rb_target_eps": f"{100 * target_eps:g} %" if isinstance(target_eps, (int, float)) else "?",
         "rb_noise_taus": _nums(cfg("rb", "noise_fit", "correlation_times_us")),
         "qpt_tidle": _span(cfg("qpt", "t_idle_us")), "qpt_tg": _nums(cfg("qpt", "gate_times_ns")),

@@ -166,6 +166,11 @@ def judge(frame: pd.DataFrame, ratio_tolerance: float = RATIO_TOLERANCE,
             res = judge_row(_text(r.quantity), r.paper_value, r.simulated_value, _text(r.unit), consumed.loc[i],
                             (intervals.loc[i, "paper_low"], intervals.loc[i, "paper_high"]),
                             intervals.loc[i, "simulated_half_width"], ratio_tolerance, zero_tolerance)
+        pct = _number(r.get("sampling_percentile", math.nan))
+        if not math.isnan(pct):  # the repeated protocol's verdict beside the ratio rule (issue 19)
+            verdict = "consistent" if 2.5 <= pct <= 97.5 else "inconsistent"
+            text = f"sampling: the paper's value at the {pct:.0f}th percentile of the repeated protocol ({verdict})"
+            res["note"] = f"{res['note']}; {text}" if res["note"] else text
         judged.append(res)
         previous = i
     return pd.concat([frame.reset_index(drop=True), pd.DataFrame(judged, columns=JUDGED_COLUMNS)], axis=1)

@@ -290,3 +290,33 @@ def with_calibrated(scorecard: pd.DataFrame, predictions: pd.DataFrame, tg_ns: f
         consumed = "inference (train)" if pred.loc[name, "role"] == "train" else str(pred.loc[name, "consumed_by_fit"])
         out.loc[hit, "calibrated_consumed_by_fit"] = "" if consumed == "nan" else consumed
     return out
+
+
+# RB rows judged also by the sampling distribution of the paper's estimator (issue 19, §2).
+SAMPLING_ROWS = {"minimal standard-RB EPS, Qb DRAG, tg = {tg} ns": "qb_standard",
+                 "minimal standard-RB EPS, Qa DRAG, tg = {tg} ns": "qa_standard",
+                 "alternating-RB EPS of Qb with Qa DRAG, tg = {tg} ns": "qb_alternating_drag",
+                 "... leakage-model EPS (paper's estimator), tg = {tg} ns": "qb_alternating_drag",
+                 "alternating-RB EPS of Qb with Qa Wah-Wah (Table S3), tg = {tg} ns": "qb_alternating_wahwah_paper",
+                 "alternating-RB EPS of Qb with Qa Wah-Wah (optimised), tg = {tg} ns": "qb_alternating_wahwah_optimised"}
+
+
+def with_sampling(rows: pd.DataFrame, summary: pd.DataFrame, main_tg: float) -> pd.DataFrame:
+    """RB scorecard rows with ``sampling_percentile``: where the paper's value falls in the distribution of the
+    paper's estimator over repeats of its protocol (estimator_summary.csv: first Pauli set and shot count), and
+    ``sampling_verdict``: consistent when inside the central 95 %, else inconsistent."""
+    out = rows.copy()
+    out["sampling_percentile"], out["sampling_verdict"] = np.nan, ""
+    own = summary[summary.paper_estimator.astype(bool)]
+    if own.empty:
+        return out
+    own = own[(own.pauli_set == own.pauli_set.iloc[0]) & (own.shots == own.shots.iloc[0])]
+    for pattern, case in SAMPLING_ROWS.items():
+        prefix = pattern.format(tg=f"{main_tg:g}")
+        hit = out.quantity.str.startswith(prefix)
+        row = own[own.case == case]
+        if hit.any() and not row.empty:
+            pct = float(row.sampling_percentile.iloc[0])
+            out.loc[hit, "sampling_percentile"] = pct
+            out.loc[hit, "sampling_verdict"] = "consistent" if 2.5 <= pct <= 97.5 else "inconsistent"
+    return out

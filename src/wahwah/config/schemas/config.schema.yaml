@@ -190,6 +190,54 @@ properties:
             items: {$ref: "#/$defs/positive"}
             default: [0.95, 1.0, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0]
           target_eps: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.004}
+  protocol:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: the paper's RB protocol repeated with fresh seeds (issue 19, section 2), at the RB stage's main t_g
+    properties:
+      cases:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [qb_alternating_drag, qb_alternating_wahwah_paper, qb_alternating_wahwah_optimised,
+                                     qb_standard, qa_standard]}
+        default: [qb_alternating_drag, qb_alternating_wahwah_paper, qb_standard, qa_standard]
+      pauli_sets:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [experiment, corrected]}
+        default: [experiment]
+      repeats: {type: integer, minimum: 2, default: 20}
+      shots:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 1}
+        default: [1000]
+      bootstrap_resamples: {type: integer, minimum: 10, default: 50}
+      seed: {type: integer, minimum: 0, default: 19}
+      full:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the target `protocol` (the full study; in rule all only if enabled)
+        properties:
+          enabled: {type: boolean, default: false}
+          repeats: {type: integer, minimum: 2, default: 200}
+          pauli_sets:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [experiment, corrected]}
+            default: [experiment, corrected]
+          shots:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: integer, minimum: 1}
+            default: [200, 1000, 5000]
   qpt:
     type: object
     additionalProperties: false

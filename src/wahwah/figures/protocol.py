@@ -1,0 +1,53 @@
+"""Figure ``estimator_distribution``: the paper's RB estimator over repeated virtual experiments (issue 19, §2).
+
+One panel per case: histograms of the fitted EPS over fresh-seed repeats of the protocol (the
+paper's estimator filled, the other form outlined), the paper's value (solid line), §1's exact
+eps (dashed) and the percentile of the paper's value in the paper's estimator's distribution.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from wahwah.analysis.protocol import percentile_of
+
+TITLES = {"qb_alternating_drag": r"$Q_b$, $Q_a$ DRAG", "qb_alternating_wahwah_paper": r"$Q_b$, $Q_a$ Wah-Wah (S3)",
+          "qb_alternating_wahwah_optimised": r"$Q_b$, $Q_a$ Wah-Wah (opt.)", "qb_standard": r"$Q_b$ standard",
+          "qa_standard": r"$Q_a$ standard"}
+COLORS = {"leakage": "#d62728", "standard": "#1f77b4"}
+
+
+def frame(dist: pd.DataFrame, shots: int) -> pd.DataFrame:
+    """Tidy rows of the figure: the converged fits of the first Pauli set at ``shots``."""
+    pauli = dist.pauli_set.iloc[0]
+    sel = dist[(dist.shots == shots) & (dist.pauli_set == pauli) & dist.converged]
+    return sel[["case", "pauli_set", "shots", "model", "repeat", "eps", "A", "alpha", "gamma", "paper_eps",
+                "paper_estimator", "eps_exact"]].reset_index(drop=True)
+
+
+def plot(data: pd.DataFrame):
+    cases = list(dict.fromkeys(data.case))
+    fig, axes = plt.subplots(1, len(cases), figsize=(2.3 * len(cases) + 0.4, 2.6), squeeze=False)
+    for ax, case in zip(axes[0], cases):
+        d = data[data.case == case]
+        paper, exact, estimator = d.paper_eps.iloc[0], d.eps_exact.iloc[0], d.paper_estimator.iloc[0]
+        lo, hi = min(d.eps.min(), paper, exact), max(d.eps.max(), paper, exact)
+        bins = np.geomspace(0.8 * lo, 1.25 * hi, 25)
+        for model, g in d.groupby("model"):
+            own = model == estimator
+            ax.hist(g.eps, bins=bins, color=COLORS.get(model, "0.5"), alpha=0.6 if own else 1.0,
+                    histtype="stepfilled" if own else "step", lw=1, label=model + (" (paper's)" if own else ""))
+        ax.axvline(paper, color="k", lw=1.2, label="paper")
+        ax.axvline(exact, color="k", lw=1, ls="--", label="exact (§1)")
+        pct = percentile_of(d[d.model == estimator].eps, paper)
+        ax.set_xscale("log")
+        ax.set_title(f"{TITLES.get(case, case)}\npaper at {pct:.0f}th percentile", fontsize=7.5)
+        ax.set_xlabel("fitted EPS")
+    axes[0][0].set_ylabel("repeats")
+    axes[0][-1].legend(frameon=False, fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    r = data.iloc[0]
+    fig.suptitle(f"The paper's RB protocol repeated: {r.pauli_set} Pauli set, {r.shots} shots", fontsize=8)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,47 @@
+"""The paper's RB protocol repeated with fresh seeds for one case and Pauli set (issue 19, §2): fits of every repeat."""
+
+import json
+import time
+
+import numpy as np
+import pandas as pd
+
+from common import logger, open_system_of
+from wahwah.analysis.protocol import fit_repeats
+from wahwah.experiments.protocol import PROTOCOL_CASES, protocol_case, read_out, run_protocol
+from wahwah.experiments.rb import buffers, compensation, pulse_pairs
+from wahwah.experiments.virtualz import with_coupling
+from wahwah.io import write_table
+
+log = logger(snakemake)
+p, w = snakemake.params, snakemake.wildcards
+rb, s, proto = p.rb, p.settings, p.protocol
+coupling = json.load(open(snakemake.input.coupling))["used"]
+system = with_coupling(open_system_of(snakemake, rb["bias_point"]), "qb", "qa", coupling)
+table = pd.read_csv(snakemake.input.gates)
+pulses = pulse_pairs(system, table, s["cache_dir"])
+case, target = protocol_case(w.case, rb["drag_parameters"])
+tb = float(buffers(case.mode, p.tg, rb)[0])
+keys = {**case.rows_for(target), "pauli_set": w.pauli, "tg_ns": p.tg, "tb_ns": tb, "ts_ns": 2 * (p.tg + tb)}
+exact = pd.read_csv(snakemake.input.exact)
+sel = np.ones(len(exact), bool)
+for k, v in keys.items():
+    sel &= np.isclose(exact[k], v) if isinstance(v, float) else (exact[k].astype(str) == str(v)).to_numpy()
+exact_row = exact[sel].iloc[0]
+start = time.perf_counter()
+n, f = run_protocol(system, case, target, pulses, compensation(table, case, rb["virtual_z"]), w.pauli, p.tg, tb, rb,
+                    p.repeats, proto["seed"])
+log.info("%d repeats x %d sequences simulated in %.1f s", *f.shape[:2], time.perf_counter() - start)
+_, paper_eps, paper_estimator = PROTOCOL_CASES[w.case]
+frames = []
+for i, shots in enumerate(p.shots):
+    rng = np.random.default_rng(np.random.SeedSequence([proto["seed"], shots, list(PROTOCOL_CASES).index(w.case)]))
+    fits = fit_repeats(n, read_out(f, shots, rng), ["standard", "leakage"], proto["bootstrap_resamples"],
+                       proto["seed"], exact_row.to_dict())
+    frames.append(fits.assign(case=w.case, shots=shots, **keys, paper_eps=paper_eps, paper_estimator=paper_estimator,
+                              eps_exact=exact_row.eps_exact, A_predicted=exact_row.A_predicted))
+    log.info("shots %d: fitted in %.1f s", shots, time.perf_counter() - start)
+out = pd.concat(frames, ignore_index=True)
+first = ["case", "model", "repeat", "eps", "A", "alpha", "gamma", "converged"]
+write_table(snakemake.output[0], out[first + [c for c in out.columns if c not in first]],
+            {"rb": rb, "protocol": proto, "repeats": p.repeats, "shots": p.shots, "lambda1_qb_drive_on_qa": coupling})
