@@ -8,6 +8,9 @@ eps (dashed) and the percentile of the paper's value in the paper's estimator's 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+from matplotlib.ticker import FuncFormatter
 import numpy as np
 import pandas as pd
 
@@ -34,19 +37,23 @@ def plot(data: pd.DataFrame):
         d = data[data.case == case]
         paper, exact, estimator = d.paper_eps.iloc[0], d.eps_exact.iloc[0], d.paper_estimator.iloc[0]
         lo, hi = min(d.eps.min(), paper, exact), max(d.eps.max(), paper, exact)
-        bins = np.geomspace(0.8 * lo, 1.25 * hi, 25)
+        bins = np.linspace(0.9 * lo, 1.1 * hi, 25)
         for model, g in d.groupby("model"):
             own = model == estimator
             ax.hist(g.eps, bins=bins, color=COLORS.get(model, "0.5"), alpha=0.6 if own else 1.0,
-                    histtype="stepfilled" if own else "step", lw=1, label=model + (" (paper's)" if own else ""))
-        ax.axvline(paper, color="k", lw=1.2, label="paper")
-        ax.axvline(exact, color="k", lw=1, ls="--", label="exact (§1)")
+                    histtype="stepfilled" if own else "step", lw=1)
+        ax.axvline(paper, color="k", lw=1.2)
+        ax.axvline(exact, color="k", lw=1, ls="--")
         pct = percentile_of(d[d.model == estimator].eps, paper)
-        ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{100 * x:.3g}"))
         ax.set_title(f"{TITLES.get(case, case)}\npaper at {pct:.0f}th percentile", fontsize=7.5)
-        ax.set_xlabel("fitted EPS")
+        ax.set_xlabel("fitted EPS (%)")
     axes[0][0].set_ylabel("repeats")
-    axes[0][-1].legend(frameon=False, fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    handles = [Patch(color=COLORS["leakage"], alpha=0.6, label="leakage form"),
+               Patch(color=COLORS["standard"], alpha=0.6, label="standard form"),
+               Patch(fill=False, ec="0.3", label="outline: not the paper's\nestimator of the case"),
+               Line2D([], [], color="k", lw=1.2, label="paper"), Line2D([], [], color="k", ls="--", label="exact (§1)")]
+    axes[0][-1].legend(handles=handles, frameon=False, fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     r = data.iloc[0]
     fig.suptitle(f"The paper's RB protocol repeated: {r.pauli_set} Pauli set, {r.shots} shots", fontsize=8)
     fig.tight_layout()
