@@ -100,6 +100,7 @@ landscape:                      # Fig. S3 leakage landscapes and the Wah-Wah opt
   max_gate_error: 1.0e-2        # calibrated points with a larger gate error are invalid
   calibration_tol: 1.0e-7       # Newton step (A / A_est and beta / ns) at convergence
   max_iterations: 40            # Newton iterations per point
+  dt_ns: 0.3                    # Magnus step of landscapes and optimiser (null: numerics.dt_ns); converged: tests
   optimiser_starts: 3           # deepest grid valleys refined by Nelder-Mead
   optimiser_max_evals: 200      # objective evaluations per start
   measured_procedure:           # Fig. S3 (a, c) by the experiment's procedure: figure figS3_measured_procedure

@@ -80,6 +80,20 @@ def test_fast_calibration_matches_gates_calibrate(theta):
         assert fast["internal_leakage"][k] == pytest.approx(slow.internal_leakage, abs=1e-7)
 
 
+def test_landscape_step_is_converged():
+    """landscape.dt_ns (the config's 0.3 ns, above numerics.dt_ns) against a four times finer step on a coarse grid:
+    the same valid points, log10 max_phi P2b within 1e-3 and gate errors within 1e-6."""
+    assert SETTINGS["dt_ns"] > CONFIG["numerics"]["dt_ns"]
+    settings = {**SETTINGS, "n_Am": 5, "n_fm": 6}
+    Am, fm = grid_axes(settings)
+    coarse = landscape(panel(n_Am=5, n_fm=6), Am, fm)
+    fine = landscape(panel(n_Am=5, n_fm=6, dt_ns=SETTINGS["dt_ns"] / 4), Am, fm)
+    assert coarse["valid"].sum() >= 20 and np.array_equal(coarse["valid"], fine["valid"])
+    ok = coarse["valid"]
+    assert np.max(np.abs(np.log10(coarse["max_P2b"][ok] / fine["max_P2b"][ok]))) < 1e-3
+    assert np.max(np.abs(coarse["gate_error"][ok] - fine["gate_error"][ok])) < 1e-6
+
+
 def test_invalid_points_are_marked_not_filled():
     pan = panel()
     out = evaluate(pan, [1.0, 0.5], [0.0, 30.0], [1.0, 1.0], [0.5, 0.5])  # A_m = 1 at f_m = 0: no area

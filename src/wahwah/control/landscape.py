@@ -77,13 +77,14 @@ def make_panel(device: Device, tg_ns: float, theta: str, pulses: dict, numerics:
 
     op_a: transmon ``drive`` under its own carrier (the gate); op_b: ``spectator`` under the same carrier (the
     probe, started in (|0> + i|1>)/sqrt2). The defaults are the paper's pair: Q_a driving, Q_b the spectator.
+    Magnus step: ``settings['dt_ns']`` where given (the config's ``landscape.dt_ns``), else ``numerics['dt_ns']``.
     """
     levels = numerics["levels"]
     return Panel(
         op_a=driven_transmon(device, drive, drive, levels), op_b=driven_transmon(device, spectator, drive, levels),
         lambda1=float(device.lambdas(drive, drive, levels)[0]), tg_ns=float(tg_ns), theta=THETAS[theta],
         sigma_ns=pulses["sigma_over_tg"] * float(tg_ns), edge_offset=pulses["edge_offset"],
-        dt_ns=numerics["dt_ns"], n_pulses=settings["n_pulses"], buffer_ns=settings["buffer_ns"],
+        dt_ns=settings.get("dt_ns") or numerics["dt_ns"], n_pulses=settings["n_pulses"], buffer_ns=settings["buffer_ns"],
         n_phases=settings["n_phases"], max_gate_error=settings["max_gate_error"],
         beta_start_ns=settings["beta_start_ns"], tol=settings["calibration_tol"],
         max_iter=settings["max_iterations"])
@@ -99,10 +100,20 @@ class Envelopes:
     h: float
 
 
+_GAUSS = np.polynomial.legendre.leggauss(64)  # nodes and weights on [-1, 1]
+
+
 @lru_cache(maxsize=65536)
 def _unit_area(tg_ns: float, Am: float, fm_MHz: float, sigma_ns: float, edge_offset: bool) -> float:
-    """In-phase area (ns) of the unit shape, cached: every row of a panel shares its f_m values."""
-    return Shape(tg_ns, Am, fm_MHz, 0.0, sigma_ns=sigma_ns, edge_offset=edge_offset).area()
+    """In-phase area (ns) of the unit shape, cached: every row of a panel shares its f_m values.
+
+    64-point Gauss-Legendre over [0, t_g] (the envelope is smooth there): within 1e-14 of
+    ``Shape.area``'s adaptive quadrature for t_g = 8 ... 40 ns and f_m up to 400 MHz, at a
+    fraction of its cost (the optimiser asks for a new f_m at every point).
+    """
+    nodes, weights = _GAUSS
+    shape = Shape(tg_ns, Am, fm_MHz, 0.0, sigma_ns=sigma_ns, edge_offset=edge_offset)
+    return 0.5 * tg_ns * float(weights @ shape.unit_envelopes(0.5 * tg_ns * (nodes + 1))[0])
 
 
 @lru_cache(maxsize=4096)

@@ -17,7 +17,7 @@ import numpy as np
 
 from wahwah.control.gates import CalibrationError, calibrate
 from wahwah.control.landscape import Panel, envelopes, leakage
-from wahwah.control.optimiser import calibrated_point, optimise
+from wahwah.control.optimiser import Points, optimise, optimise_many
 from wahwah.physics.pulses import MHZ_PER_RAD_NS
 
 NAN = float("nan")
@@ -48,7 +48,14 @@ def optimum_row(panel: Panel, keys: dict, Am: np.ndarray, fm_MHz: np.ndarray, gr
     extra = [(paper["Am"], paper["fm_MHz"])] if paper else []
     fixed = paper_point(panel, paper["Am"], paper["fm_MHz"], paper["beta_ns"]) if paper else None
     cap = min(panel.max_gate_error, fixed["gate_error"]) if fixed and np.isfinite(fixed["gate_error"]) else None
-    runs = optimise(panel, Am, fm_MHz, grid, starts, max_evals, extra_starts=extra, max_gate_error=cap, log=log)
+    # the optimum's search and (with Table S3's pulse) the local one from Table S3's point, in lockstep, sharing
+    # every calibrated point
+    points = Points(panel, Am, fm_MHz, grid)
+    searches = [{"starts": starts, "extra_starts": extra, "max_gate_error": cap}]
+    if paper:
+        searches.append({"starts": 0, "extra_starts": extra, "max_gate_error": None})
+    found = optimise_many(panel, Am, fm_MHz, grid, searches, max_evals, log=log, points=points)
+    runs = found[0]
     best = min(runs, key=lambda r: r["max_P2b"] if r["feasible"] else np.inf)
     row.update({"Am_opt": best["Am"], "fm_MHz_opt": best["fm_MHz"], "beta_ns_opt": best["beta_ns"],
                 "A_theta_MHz_opt": best["A_theta_MHz"], "max_P2b_opt": best["max_P2b"],
@@ -59,8 +66,8 @@ def optimum_row(panel: Panel, keys: dict, Am: np.ndarray, fm_MHz: np.ndarray, gr
             "fm_MHz_local", "beta_ns_local", "max_P2b_local", "gate_error_local")
     row.update(dict.fromkeys(cols, NAN))
     if paper:
-        cal = optimise(panel, Am, fm_MHz, grid, 0, max_evals, extra_starts=extra, log=log)[0]
-        start = calibrated_point(panel, Am, fm_MHz, grid, paper["Am"], paper["fm_MHz"])
+        cal = found[1][0]
+        start = points.records([(paper["Am"], paper["fm_MHz"])])[0]
         row.update({"Am_paper": paper["Am"], "fm_MHz_paper": paper["fm_MHz"], "beta_ns_paper": paper["beta_ns"],
                     "A_theta_MHz_paper": fixed["A_theta_MHz"], "max_P2b_paper": fixed["max_P2b"],
                     "gate_error_paper": fixed["gate_error"], "valid_paper": fixed["valid"],

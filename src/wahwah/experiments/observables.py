@@ -88,6 +88,7 @@ def _row(setup: Setup, bias: int, tg: float, target: str, envelope: str, theta: 
 def _panel(setup: Setup, device: Device, tg: float, theta: str, n_phases: int | None = None,
            buffer_ns: float | None = None) -> Panel:
     s = dict(setup.landscape)
+    s.pop("dt_ns", None)  # the observables keep numerics.dt_ns (landscape.dt_ns is the landscapes' and optimiser's)
     if n_phases is not None:
         s["n_phases"] = n_phases
     if buffer_ns is not None:

@@ -19,31 +19,52 @@ from wahwah.physics.propagate import _A1, _A2, _TAYLOR
 # Fast propagators. Exponentials of stacks (N, d, d) in blocks that stay in cache (the
 # stacked matmul of numpy beats einsum on small matrices; block size from a scan of 256 to
 # 16384 matrices), each matrix scaled by its own 2^-s to 1-norm <= _RADIUS (truncation of
-# the degree-12 Taylor series below 1e-13, as in wahwah.physics.propagate.expm_soa).
+# the degree-12 Taylor series below 1e-13, as in wahwah.physics.propagate.expm_soa). A stack
+# whose matrices all have 1-norm <= _RADIUS16 (the longer Magnus steps of landscape.dt_ns)
+# takes the degree-16 series instead, unscaled (truncation 1 / 17! < 3e-15): one matmul more
+# than degree 12, one fewer than degree 12 with a squaring.
 _BLOCK = 2048
 _RADIUS = 0.5
+_RADIUS16 = 1.0
 _COEFFS = np.zeros((3, 4))  # Paterson-Stockmeyer blocks B_j = sum_k c_{4j+k} x^k, B_2 also + c_12 x^4
 _COEFFS[:, :3] = _TAYLOR[:12].reshape(3, 4)[:, 1:]
 _COEFFS[2, 3] = _TAYLOR[12]
 _COEFFS0 = _TAYLOR[:12].reshape(3, 4)[:, 0]
+_TAYLOR16 = 1.0 / np.cumprod(np.r_[1.0, np.arange(1.0, 17.0)])  # 1/k!, k = 0..16
+_COEFFS16 = np.zeros((4, 4))  # blocks B_j = sum_k c_{4j+k} x^k, j = 0..3, B_3 also + c_16 x^4
+_COEFFS16[:, :3] = _TAYLOR16[:16].reshape(4, 4)[:, 1:]
+_COEFFS16[3, 3] = _TAYLOR16[16]
+_COEFFS16_0 = _TAYLOR16[:16].reshape(4, 4)[:, 0]
 
 
-def _taylor(x: np.ndarray) -> np.ndarray:
-    """exp(x) of a stack (N, d, d) of 1-norm <= _RADIUS: B0 + x4 (B1 + x4 (B2 + c12 x4))."""
+def _series(x: np.ndarray, coeffs: np.ndarray, coeffs0: np.ndarray) -> np.ndarray:
+    """Paterson-Stockmeyer sum B0 + x4 (B1 + x4 (... + x4 B_last)) of a stack (N, d, d); B_j from ``coeffs``
+    (rows: the coefficients of x, x^2, x^3, x^4) and ``coeffs0`` (of the identity)."""
     n, d, _ = x.shape
     powers = np.empty((4, n, d, d), complex)
     powers[0] = x
     np.matmul(x, x, out=powers[1])
     np.matmul(powers[1], x, out=powers[2])
     np.matmul(powers[1], powers[1], out=powers[3])
-    blocks = (_COEFFS @ powers.reshape(4, -1).view(float)).view(complex).reshape(3, n, d, d)
+    blocks = (coeffs @ powers.reshape(4, -1).view(float)).view(complex).reshape(len(coeffs), n, d, d)
     diag = np.arange(d)
-    blocks[:, :, diag, diag] += _COEFFS0[:, None, None]
-    out = np.matmul(powers[3], blocks[2])
-    out += blocks[1]
-    out = np.matmul(powers[3], out, out=blocks[2])
+    blocks[:, :, diag, diag] += coeffs0[:, None, None]
+    out = np.matmul(powers[3], blocks[-1])
+    for j in range(len(coeffs) - 2, 0, -1):
+        out += blocks[j]
+        out = np.matmul(powers[3], out, out=blocks[j + 1])
     out += blocks[0]
     return out
+
+
+def _taylor(x: np.ndarray) -> np.ndarray:
+    """exp(x) of a stack (N, d, d) of 1-norm <= _RADIUS: B0 + x4 (B1 + x4 (B2 + c12 x4))."""
+    return _series(x, _COEFFS, _COEFFS0)
+
+
+def _taylor16(x: np.ndarray) -> np.ndarray:
+    """exp(x) of a stack (N, d, d) of 1-norm <= _RADIUS16: B0 + x4 (B1 + x4 (B2 + x4 (B3 + c16 x4)))."""
+    return _series(x, _COEFFS16, _COEFFS16_0)
 
 
 def expm_stack(x: np.ndarray, norm: np.ndarray | None = None) -> np.ndarray:
@@ -54,10 +75,12 @@ def expm_stack(x: np.ndarray, norm: np.ndarray | None = None) -> np.ndarray:
     if norm is None:
         norm = np.max(np.sum(np.abs(x), axis=-2), axis=-1)
     scale = np.maximum(0, np.ceil(np.log2(np.maximum(norm, 1e-300) / _RADIUS))).astype(int)
-    if scale.max(initial=0) == 0:  # the usual case at dt = 0.2 ns: no scaling, contiguous blocks
+    if scale.max(initial=0) == 0 or np.max(norm, initial=0.0) <= _RADIUS16:
+        # no scaling, contiguous blocks: degree 12 (the usual case at dt = 0.2 ns) or 16
+        taylor = _taylor if scale.max(initial=0) == 0 else _taylor16
         if len(x) <= _BLOCK:
-            return _taylor(x)
-        return np.concatenate([_taylor(x[k: k + _BLOCK]) for k in range(0, len(x), _BLOCK)])
+            return taylor(x)
+        return np.concatenate([taylor(x[k: k + _BLOCK]) for k in range(0, len(x), _BLOCK)])
     order = np.argsort(scale, kind="stable")
     sorted_scale = scale[order]
     out = np.empty_like(x)
@@ -86,8 +109,8 @@ def _is_symmetric(op: DrivenTransmon, omega_i: np.ndarray, omega_q: np.ndarray) 
     mirror_i, mirror_q = omega_i[:, ::-1, ::-1], omega_q[:, ::-1, ::-1]  # node (k, j) <-> (n-1-k, 1-j)
     return (np.max(np.abs(omega_i - mirror_i), initial=0.0) <= 1e-12 * scale
             and np.max(np.abs(omega_q + mirror_q), initial=0.0) <= 1e-12 * scale
-            and np.allclose(op.hx, op.hx.T, rtol=0, atol=1e-15) and np.allclose(op.hy, -op.hy.T, rtol=0, atol=1e-15)
-            and np.allclose(op.h0, np.diag(np.diag(op.h0)), rtol=0, atol=0))
+            and np.max(np.abs(op.hx - op.hx.T)) <= 1e-15 and np.max(np.abs(op.hy + op.hy.T)) <= 1e-15
+            and not np.any(op.h0 - np.diag(np.diag(op.h0))))
 
 
 def fast_propagators(op: DrivenTransmon, omega_i: np.ndarray, omega_q: np.ndarray, h: float,

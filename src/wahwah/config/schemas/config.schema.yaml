@@ -309,6 +309,7 @@ properties:
       max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-2}
       calibration_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, default: 1.0e-7}
       max_iterations: {type: integer, minimum: 1, default: 40}
+      dt_ns: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: 0.3, description: "Magnus step of the landscape and optimiser panels; null: numerics.dt_ns"}
       optimiser_starts: {type: integer, minimum: 1, default: 3}
       optimiser_max_evals: {type: integer, minimum: 10, default: 200}
       measured_procedure:
