@@ -62,6 +62,10 @@ rule optimal_pulses:
         "results/logs/beyond/optimal_pulses.log",
     benchmark:
         "results/benchmarks/optimal_pulses.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/optimal_pulses.py"
 
@@ -88,6 +92,10 @@ rule bound_chunk:
         "results/logs/beyond/bound_chunk{chunk}.log",
     benchmark:
         "results/benchmarks/bound_chunk{chunk}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=20,
     script:
         "../scripts/bound.py"
 
@@ -143,6 +151,10 @@ rule robustness:
         "results/logs/beyond/robustness.log",
     benchmark:
         "results/benchmarks/robustness.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/robustness.py"
 

@@ -42,6 +42,10 @@ rule chip_collisions_drive:
         "results/logs/chip/collisions_{drive}.log",
     benchmark:
         "results/benchmarks/chip_collisions_{drive}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/chip_collisions.py"
 
@@ -109,6 +113,10 @@ rule chip_simultaneous_gates:
         "results/logs/chip/simultaneous_gates.log",
     benchmark:
         "results/benchmarks/chip_simultaneous_gates.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/chip_simultaneous_gates.py"
 
@@ -134,6 +142,10 @@ rule chip_simultaneous_rb:
         "results/logs/chip/simultaneous_rb.log",
     benchmark:
         "results/benchmarks/chip_simultaneous_rb.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
     script:
         "../scripts/chip_simultaneous_rb.py"
 

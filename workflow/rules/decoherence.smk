@@ -26,6 +26,10 @@ rule superops:
         "results/logs/superops/bias{bias}.log",
     benchmark:
         "results/benchmarks/superops_bias{bias}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/superops.py"
 
@@ -48,6 +52,10 @@ rule coherence:
         "results/logs/decoherence/coherence.log",
     benchmark:
         "results/benchmarks/coherence.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/coherence.py"
 
@@ -75,6 +83,10 @@ rule virtual_z:
         "results/logs/decoherence/virtual_z.log",
     benchmark:
         "results/benchmarks/virtual_z.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/virtual_z.py"
 
@@ -94,6 +106,10 @@ rule idling:
         "results/logs/decoherence/idling.log",
     benchmark:
         "results/benchmarks/idling.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/idling.py"
 

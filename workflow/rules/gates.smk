@@ -35,6 +35,10 @@ rule calibrate_gates:
         "results/logs/calibrate_gates/bias{bias}.log",
     benchmark:
         "results/benchmarks/calibrate_gates_bias{bias}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/calibrate_gates.py"
 

@@ -28,6 +28,9 @@ rule inference_fit:
         "results/logs/inference/fit.log",
     benchmark:
         "results/benchmarks/inference_fit.tsv"
+    resources:
+        mem_mb=1500,
+        runtime=10,
     script:
         "../scripts/inference_fit.py"
 
@@ -49,6 +52,10 @@ rule inference_profile:
         "results/logs/inference/profile.log",
     benchmark:
         "results/benchmarks/inference_profile.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
     script:
         "../scripts/inference_profile.py"
 
@@ -71,6 +78,10 @@ rule inference_predict:
         "results/logs/inference/predict_{chunk}.log",
     benchmark:
         "results/benchmarks/inference_predict_{chunk}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
     script:
         "../scripts/inference_predict.py"
 

@@ -35,6 +35,10 @@ rule landscape:
         "results/logs/landscape/bias{bias}_tg{tg}_{theta}.log",
     benchmark:
         "results/benchmarks/landscape_bias{bias}_tg{tg}_{theta}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/landscape.py"
 
@@ -56,6 +60,10 @@ rule landscape_optimum:
         "results/logs/landscape_optimum/bias{bias}_tg{tg}_{theta}.log",
     benchmark:
         "results/benchmarks/landscape_optimum_bias{bias}_tg{tg}_{theta}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/landscape_optimum.py"
 
@@ -79,6 +87,10 @@ rule landscape_measured:
         "results/logs/landscape_measured/bias{bias}_tg{tg}_{theta}.log",
     benchmark:
         "results/benchmarks/landscape_measured_bias{bias}_tg{tg}_{theta}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/landscape.py"
 

@@ -27,6 +27,10 @@ rule qpt_simulate:
         "results/logs/qpt/simulate_tg{tg}.log",
     benchmark:
         "results/benchmarks/qpt_simulate_tg{tg}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/qpt_simulate.py"
 
@@ -49,6 +53,10 @@ rule qpt_analyse:
         "results/logs/qpt/analyse_tg{tg}.log",
     benchmark:
         "results/benchmarks/qpt_analyse_tg{tg}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/qpt_analyse.py"
 
@@ -130,6 +138,10 @@ rule qpt_budget:
         "results/logs/qpt/budget.log",
     benchmark:
         "results/benchmarks/qpt_budget.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/qpt_budget.py"
 

@@ -26,6 +26,10 @@ rule rb_sequences:
         "results/logs/rb/sequences_{pauli}.log",
     benchmark:
         "results/benchmarks/rb_sequences_{pauli}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/rb_sequences.py"
 
@@ -49,6 +53,10 @@ rule rb_noise:
         "results/logs/rb/noise.log",
     benchmark:
         "results/benchmarks/rb_noise.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/rb_noise.py"
 
@@ -75,6 +83,10 @@ rule rb_gates:
         "results/logs/rb/gates_tg{tg}.log",
     benchmark:
         "results/benchmarks/rb_gates_tg{tg}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/rb_gates.py"
 
@@ -99,6 +111,10 @@ rule rb_simulate:
         "results/logs/rb/simulate_tg{tg}_{pauli}.log",
     benchmark:
         "results/benchmarks/rb_simulate_tg{tg}_{pauli}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/rb_simulate.py"
 
@@ -115,6 +131,10 @@ rule rb_fit:
         "results/logs/rb/fit_tg{tg}_{pauli}.log",
     benchmark:
         "results/benchmarks/rb_fit_tg{tg}_{pauli}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/rb_fit.py"
 
@@ -171,6 +191,10 @@ rule rb_budget:
         "results/logs/rb/budget.log",
     benchmark:
         "results/benchmarks/rb_budget.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
     script:
         "../scripts/rb_budget.py"
 

@@ -28,6 +28,10 @@ rule readout_pulses12:
         "results/logs/readout/pulses12.log",
     benchmark:
         "results/benchmarks/readout_pulses12.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/readout_pulses12.py"
 
@@ -51,6 +55,10 @@ rule readout_calibration:
         "results/logs/readout/calibration.log",
     benchmark:
         "results/benchmarks/readout_calibration.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/readout_calibration.py"
 
@@ -75,6 +83,10 @@ rule readout_tuneup:
         "results/logs/readout/tuneup.log",
     benchmark:
         "results/benchmarks/readout_tuneup.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/readout_tuneup.py"
 

@@ -48,6 +48,10 @@ rule speed_map_chunk:
         "results/logs/speed_map/chunk{chunk}.log",
     benchmark:
         "results/benchmarks/speed_map_chunk{chunk}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=15,
     script:
         "../scripts/speed_limit_map.py"
 

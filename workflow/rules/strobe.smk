@@ -18,5 +18,9 @@ rule stroboscopic:
         "results/logs/stroboscopic/{theta}.log",
     benchmark:
         "results/benchmarks/stroboscopic_{theta}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/stroboscopic.py"
