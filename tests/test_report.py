@@ -256,16 +256,17 @@ def test_caption_values_follow_the_config_and_mark_missing_keys():
 
 
 class _Rule:
-    """A stand-in for a Snakemake rule: one output pattern, static inputs."""
+    """A stand-in for a Snakemake rule: one output pattern (its only product), static inputs."""
 
     def __init__(self, name, output, inputs):
         self.name, self.output, self.input = name, output, inputs
+        self.pattern = re.compile(re.sub(r"\\\{(\w+)\\\}", r"(?P<\1>[^/]+)", re.escape(output)) + "$")
 
-    def is_producer(self, path):
-        return re.fullmatch(re.sub(r"\\\{(\w+)\\\}", r"(?P<\1>[^/]+)", re.escape(self.output)), path) is not None
+    def products(self):
+        return [type("Product", (), {"regex": lambda _: self.pattern})()]
 
     def get_wildcards(self, path):
-        return re.fullmatch(re.sub(r"\\\{(\w+)\\\}", r"(?P<\1>[^/]+)", re.escape(self.output)), path).groupdict()
+        return self.pattern.match(path).groupdict()
 
 
 def test_tables_are_those_the_targets_read_transitively():

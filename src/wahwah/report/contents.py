@@ -189,10 +189,12 @@ def tables_the_run_builds(targets, rules) -> dict[str, str]:
     """{report name: path} of the tables (results/tables/*.csv, results/chip/*.csv) in ``targets`` and those the
     rules making them read (their static inputs, transitively): every table `rule all` writes, and no optional
     stage's table. ``rules``: Snakemake's rules (``workflow.rules``; ``all`` is skipped); input functions are
-    not followed."""
+    not followed. A rule produces a path where one of its products (outputs, logs, benchmark) matches it, as
+    ``Rule.is_producer`` decides, with each rule's patterns taken once (the walk asks every rule about every path).
+    """
     from snakemake.io import apply_wildcards  # loaded already where the workflow calls this
 
-    producers = [r for r in rules if r.name != "all"]
+    producers = [(r, [o.regex() for o in r.products()]) for r in rules if r.name != "all"]
     todo, seen, tables = [str(t) for t in targets], set(), []
     pattern = rf"results/({'|'.join(TABLE_FOLDERS)})/[^/]+\.csv"
     while todo:
@@ -202,8 +204,8 @@ def tables_the_run_builds(targets, rules) -> dict[str, str]:
         seen.add(path)
         if re.fullmatch(pattern, path) and path not in tables:
             tables.append(path)
-        for r in producers:
-            if not r.is_producer(path):
+        for r, patterns in producers:
+            if not any(p.match(path) for p in patterns):
                 continue
             wildcards = r.get_wildcards(path)
             for item in r.input:
