@@ -22,7 +22,9 @@ if [ "${1:-}" = --inside ]; then  # the part that runs on the cluster (SLURM_CON
   # the test cluster has no accounting database: no account, job states from squeue (MinJobAge 1 h)
   if ! snakemake --profile profiles/slurm --configfile tests/config/smoke.yaml --slurm-no-account \
        --slurm-status-command squeue --slurm-init-seconds-before-status-checks 5 >smoke_slurm.log 2>&1; then
-    tail -n 40 smoke_slurm.log >&2
+    grep -A2 '^Error in rule' smoke_slurm.log >&2 || tail -n 40 smoke_slurm.log >&2
+    # why SLURM ended the failed jobs (memory, time limit, cancel): their SLURM logs are kept
+    find .snakemake/slurm_logs -name '*.log' -exec grep -H -i -E 'error|cancel|memory|time limit' {} + >&2 || true
     echo "run_smoke_slurm.sh: the SLURM run failed (log: $SCRATCH/smoke_slurm.log)" >&2
     exit 1
   fi
