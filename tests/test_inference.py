@@ -10,7 +10,7 @@ import yaml
 
 from wahwah.analysis.inference import (HELD_OUT_PREFIXES, MeasurementChain, Problem, check_config, check_held_out,
                                        fit, importance_check, measured_values)
-from wahwah.analysis.predictions import HELD_OUT, held_out_values, members, partition
+from wahwah.analysis.predictions import HELD_OUT, eps_rows, held_out_models, held_out_values, members, partition
 from wahwah.config.configtools import ConfigError, deep_merge
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import validate_run_config
@@ -208,6 +208,33 @@ def test_held_out_values_and_members():
     load = [sum(8 if m["full"] else 1 for m in c) for c in chunks]
     assert sorted(sum(chunks, []), key=lambda m: m["name"]) == sorted(ms, key=lambda m: m["name"])
     assert abs(load[0] - load[1]) <= 1
+
+
+def test_held_out_fits_only_give_the_same_held_out_values():
+    """Fitting only the models the held-out numbers read (the predictive rule's fast path) gives the same
+    numbers as fitting every model of every case, on leaky and clean synthetic decays."""
+    rng = np.random.default_rng(5)
+    n = np.arange(0, 60, 4)
+    rows = []
+    cases = [("qb", "standard", "drag", "calibrated", "none", "none", (2.0, 6.0), 0.004, 0.5),
+             ("qa", "standard", "drag", "calibrated", "none", "none", (2.0, 6.0), 0.005, 0.5),
+             ("qb", "alternating", "drag", "calibrated", "drag", "calibrated", (20.0,), 0.05, 0.34),
+             ("qa", "alternating", "drag", "calibrated", "drag", "calibrated", (20.0,), 0.01, 0.5),
+             ("qb", "alternating", "drag", "calibrated", "wahwah", "paper", (20.0,), 0.009, 0.5),
+             ("qa", "alternating", "wahwah", "paper", "drag", "calibrated", (20.0,), 0.009, 0.5)]
+    for target, mode, te, tp, oe, op, tbs, eps, a in cases:
+        for tb in tbs:
+            f = (1 - a) * np.exp(-2 * eps * (1 + tb / 10) * n) + a + rng.normal(0, 2e-3, n.size)
+            rows += [{"target": target, "mode": mode, "target_envelope": te, "target_parameters": tp,
+                      "other_envelope": oe, "other_parameters": op, "pauli_set": "experiment", "tg_ns": 16.0,
+                      "tb_ns": tb, "ts_ns": 2 * (16 + tb), "n_pi2": k, "fidelity_mean": x, "fidelity_sem": 2e-3}
+                     for k, x in zip(n, f)]
+    decays = pd.DataFrame(rows)
+    qpt = pd.DataFrame([{"scenario": s, "t_idle_ns": 100.0, "F_gate": f, "F1": f, "F2": f, "P_leak": 0.0}
+                        for s, f in (("true_idle", 0.9), ("drag_rb", 0.7), ("wahwah_rb", 0.89))])
+    full, fast = eps_rows(decays), eps_rows(decays, held_out_models)
+    assert len(fast) < 0.6 * len(full)
+    assert held_out_values(fast, qpt, 10) == held_out_values(full, qpt, 10)
 
 
 def test_calibrated_model_without_the_inference_output_stops_naming_the_key(tmp_path):

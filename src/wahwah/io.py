@@ -8,6 +8,7 @@ import platform
 import tempfile
 import zipfile
 from contextlib import contextmanager
+from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -35,10 +36,15 @@ def atomic_path(path: str | Path):
 
 def versions() -> dict[str, str]:
     """Versions of wahwah, Python and the numerical packages (read from their metadata: importing QuTiP
-    costs seconds, and every job that writes a table calls this)."""
+    costs seconds, and every job that writes a table calls this; read once per process, ~30 ms each time)."""
+    return dict(_versions())
+
+
+@lru_cache(maxsize=1)
+def _versions() -> tuple[tuple[str, str], ...]:
     packages = ("numpy", "scipy", "qutip", "pandas", "matplotlib")
-    return {"wahwah": __version__, "python": platform.python_version(),
-            **{name: metadata.version(name) for name in packages}}
+    return (("wahwah", __version__), ("python", platform.python_version()),
+            *((name, metadata.version(name)) for name in packages))
 
 
 def _jsonable(obj: Any):

@@ -6,7 +6,7 @@ import time
 import pandas as pd
 
 from common import logger, resolved_noise
-from wahwah.analysis.predictions import eps_rows, held_out_values, members, partition, qpt_rows
+from wahwah.analysis.predictions import eps_rows, held_out_models, held_out_values, members, partition, qpt_rows
 from wahwah.config.devicefile import load_device_file
 from wahwah.experiments.predictive import gate_set, reduced_settings, simulate_member
 from wahwah.experiments.rb_sequences import from_arrays
@@ -25,15 +25,20 @@ arrays, _ = read_arrays(snakemake.input.sequences)
 sequences = {k: from_arrays(arrays, k, cfg["rb"]["pauli_sets"][0]) for k in ("qa", "qb")}
 settings = resolved_noise(snakemake, p.settings)
 tg = float(pred["tg_ns"])
-rows = []
-mine = partition(members(post, pred), p.chunks)[chunk]
+rows, memo, twins, settings_of = [], {}, {}, {}  # gate-set rows shared by members; full members' outputs
+mine = partition(members(post, pred), p.chunks)[chunk]  # full members first
 start = time.perf_counter()
 for k, m in enumerate(mine, 1):
     device = resolve(with_parameters(raw, m["theta"]), cfg["rb"]["bias_point"])
     system = system_from_settings(device, cfg["numerics"], settings)
-    reduced = reduced_settings(cfg, sequences, m["full"])
-    out = simulate_member(system, gate_set(device, cfg, tg), reduced)
-    values = held_out_values(eps_rows(out["decays"]), qpt_rows(out["t_idle_ns"], out["qpt"]),
+    if m["full"] not in settings_of:  # the same experiments for every member of a count
+        settings_of[m["full"]] = reduced_settings(cfg, sequences, m["full"])
+    reduced = settings_of[m["full"]]
+    theta = tuple(sorted(m["theta"].items()))
+    out = simulate_member(system, gate_set(device, cfg, tg, memo), reduced, settings["cache_dir"], twins.get(theta))
+    if m["full"]:
+        twins[theta] = (reduced, out)
+    values = held_out_values(eps_rows(out["decays"], held_out_models), qpt_rows(out["t_idle_ns"], out["qpt"]),
                              cfg["rb"]["extrapolation_points"])
     rows += [{"member": m["name"], "kind": m["kind"], "counts": "full" if m["full"] else "reduced",
               "quantity": q, "value": v, **{f"theta_{n}": t for n, t in m["theta"].items()}} for q, v in values.items()]

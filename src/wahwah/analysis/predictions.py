@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from wahwah.analysis.qpt import exact_transfer_matrix, f1_f2, f_gate, leaked
-from wahwah.analysis.rb import MODELS, SEM_FLOOR, fit_decay, select_case, select_model
+from wahwah.analysis.rb import MODELS, SEM_FLOOR, fit_decays, select_case, select_model
 from wahwah.experiments.observables import OBSERVABLES
 from wahwah.experiments.rb import KEY_COLUMNS
 
@@ -67,22 +67,52 @@ HELD_OUT: dict[str, HeldOut] = {
 }
 
 
-def eps_rows(decays: pd.DataFrame) -> pd.DataFrame:
+SELECTION = ("standard_spam", "leakage_spam")  # the families ``select_model`` chooses between
+# Further fits :func:`held_out_values` reads, by (target, mode, target envelope, other envelope); a case not
+# listed here is not read at all (Q_a's side of alternating RB with Q_a DRAG)
+HELD_OUT_FITS = {("qb", "standard", "drag", "none"): ("standard",), ("qa", "standard", "drag", "none"): (),
+                 ("qb", "alternating", "drag", "drag"): ("leakage",),
+                 ("qb", "alternating", "drag", "wahwah"): ("standard",), ("qa", "alternating", "wahwah", "drag"): ()}
+
+
+def held_out_models(key: dict) -> tuple[str, ...]:
+    """The models :func:`held_out_values` needs fitted for a case key (the selection's two and its own)."""
+    extra = HELD_OUT_FITS.get(tuple(key.get(c) for c in ("target", "mode", "target_envelope", "other_envelope")))
+    return () if extra is None else SELECTION + extra
+
+
+def eps_rows(decays: pd.DataFrame, models=None) -> pd.DataFrame:
     """rb_eps-like rows (``model``, ``selected``, ``eps``, ``A`` per case key and t_s) from mean decays.
 
     Fits of each model to the mean fidelity, weighted by its SEM (floored), and the
-    figures' selection rule between the amplitude-free families.
+    figures' selection rule between the amplitude-free families. ``models``: None fits every
+    model of every case; a function of the case key (a dict) gives the models to fit there (e.g.
+    :func:`held_out_models`; with none, the case has no rows). The cases of one model and length
+    are fitted in one batch (``fit_decays``: the fits of ``fit_decay``, case by case).
     """
     keys = [c for c in KEY_COLUMNS if c in decays]
-    rows = []
+    cases = []  # (key, names, n, f, sigma)
     for key, grp in decays.groupby(keys, sort=False):
-        g = grp.sort_values("n_pi2")
-        sigma = np.maximum(g.fidelity_sem.to_numpy(), SEM_FLOOR)
-        fits = {name: fit_decay(g.n_pi2.to_numpy(), g.fidelity_mean.to_numpy(), name, sigma) for name in MODELS}
-        chosen = select_model(fits)
-        for name, fit in fits.items():
-            rows.append({**dict(zip(keys, key)), "model": name, "selected": name == chosen, "eps": fit["eps"],
-                         "A": fit["A"]})
+        names = tuple(MODELS) if models is None else models(dict(zip(keys, key)))
+        if names:
+            g = grp.sort_values("n_pi2")
+            cases.append((key, names, g.n_pi2.to_numpy(float), g.fidelity_mean.to_numpy(float),
+                          np.maximum(g.fidelity_sem.to_numpy(float), SEM_FLOOR)))
+    fits = [{} for _ in cases]
+    for name in MODELS:
+        for size in sorted({len(c[2]) for c in cases}):
+            batch = [i for i, c in enumerate(cases) if name in c[1] and len(c[2]) == size]
+            if batch:
+                ns, fs, sigmas = (np.array([cases[i][j] for i in batch]) for j in (2, 3, 4))
+                out = fit_decays(ns, fs, name, sigmas)
+                for i, fit in zip(batch, out):
+                    fits[i][name] = fit
+    rows = []
+    for (key, names, *_), fit in zip(cases, fits):
+        chosen = select_model(fit)
+        for name in names:
+            rows.append({**dict(zip(keys, key)), "model": name, "selected": name == chosen, "eps": fit[name]["eps"],
+                         "A": fit[name]["A"]})
     return pd.DataFrame(rows)
 
 
@@ -185,10 +215,16 @@ FULL_COST = 8.0  # a full-count member costs about this many reduced ones (bench
 
 
 def partition(items: list[dict], chunks: int) -> list[list[dict]]:
-    """``items`` (members) spread over ``chunks`` jobs of about equal cost (greedy, largest first; deterministic)."""
-    loads, out = [0.0] * chunks, [[] for _ in range(chunks)]
+    """``items`` (members) spread over ``chunks`` jobs of about equal cost (greedy, largest first; deterministic).
+
+    A reduced member with a full member's parameters joins that member's job (it reuses its RB).
+    """
+    loads, out, home = [0.0] * chunks, [[] for _ in range(chunks)], {}
     for item in sorted(items, key=lambda m: -(FULL_COST if m["full"] else 1.0)):
-        c = int(np.argmin(loads))
+        theta = tuple(sorted(item["theta"].items()))
+        c = home[theta] if not item["full"] and theta in home else int(np.argmin(loads))
+        if item["full"]:
+            home.setdefault(theta, c)
         out[c].append(item)
         loads[c] += FULL_COST if item["full"] else 1.0
     return out

@@ -205,30 +205,38 @@ def buffers(mode: str, tg_ns: float, settings: dict) -> np.ndarray:
 
 
 def run_case(system: OpenSystem, case: Case, pulses: dict, sequences: dict[str, Sequences], tg_ns: float,
-             tb_ns: float, span_ns: float, n_points: int, compensation: dict) -> tuple[list[dict], dict]:
+             tb_ns: float, span_ns: float, n_points: int, compensation: dict,
+             spectators: bool = True) -> tuple[list[dict], dict]:
     """Decay rows (one per target and data point) and per-sequence arrays of one case at one t_b.
 
-    ``pulses[(carrier, envelope, parameters)]``: PulsePair; ``sequences[carrier]``: its draws.
+    ``pulses[(carrier, envelope, parameters)]``: PulsePair; ``sequences[carrier]``: its draws;
+    ``spectators`` False: an undriven transmon is not simulated (its P2_other is nan; nothing else changes).
     """
     n_max = n_max_for(span_ns, tg_ns, tb_ns)
     seqs = {c: sequences[c].truncated(n_max) for c in case.carriers}
     result = simulate_rb(system, seqs, {d[0]: pulses[d] for d in case.drives}, tb_ns, data_points(n_max, n_points),
-                         compensation, order=case.carriers)
+                         compensation, order=case.carriers, transmons=TRANSMONS if spectators else case.carriers)
     rows, arrays = [], {}
     ts = 2 * (tg_ns + tb_ns)
     for target in case.carriers:
         other = "qb" if target == "qa" else "qa"
-        f, p2, p2o = result.fidelity(target), result.leaked(target), result.leaked(other)
+        f, p2 = result.fidelity(target), result.leaked(target)
+        p2o = result.leaked(other) if other in result.populations else np.full_like(p2, np.nan)
         key = {**case.rows_for(target), "pauli_set": seqs[target].pauli_set, "tg_ns": tg_ns, "tb_ns": tb_ns,
                "ts_ns": ts}
-        for j, n in enumerate(result.n_pi2):
-            rows.append({**key, "n_pi2": int(n), "fidelity_mean": f[:, j].mean(),
-                         "fidelity_sem": f[:, j].std(ddof=1) / np.sqrt(len(f)) if len(f) > 1 else 0.0,
-                         "P2_target_mean": p2[:, j].mean(), "P2_other_mean": p2o[:, j].mean(),
-                         "n_sequences": len(f)})
         name = "|".join(str(key[c]) for c in KEY_COLUMNS)
         arrays[name] = {"n_pi2": result.n_pi2, "fidelity": f, "P2_target": p2, "P2_other": p2o}
+        rows += decay_rows(key, arrays[name])
     return rows, arrays
+
+
+def decay_rows(key: dict, arrays: dict) -> list[dict]:
+    """Tidy decay rows (means and SEMs over sequences per data point) of one target's per-sequence ``arrays``."""
+    f, p2, p2o = arrays["fidelity"], arrays["P2_target"], arrays["P2_other"]
+    return [{**key, "n_pi2": int(n), "fidelity_mean": f[:, j].mean(),
+             "fidelity_sem": f[:, j].std(ddof=1) / np.sqrt(len(f)) if len(f) > 1 else 0.0,
+             "P2_target_mean": p2[:, j].mean(), "P2_other_mean": p2o[:, j].mean(), "n_sequences": len(f)}
+            for j, n in enumerate(arrays["n_pi2"])]
 
 
 def pulse_pairs(system: OpenSystem, table: pd.DataFrame, cache_dir=None) -> dict:

@@ -90,9 +90,13 @@ class Sequences:
         cut = {k: v[:, : n_max + 1] for k, v in self.__dict__.items() if isinstance(v, np.ndarray) and v.ndim == 2}
         return Sequences(**{**self.__dict__, **cut})
 
+    def subset_index(self, count: int) -> np.ndarray:
+        """The indices of :meth:`subset`'s sequences."""
+        return np.unique(np.linspace(0, self.n_sequences - 1, min(count, self.n_sequences)).round().astype(int))
+
     def subset(self, count: int) -> "Sequences":
         """``count`` of the sequences, evenly spread over the list (so over the trains)."""
-        index = np.unique(np.linspace(0, self.n_sequences - 1, min(count, self.n_sequences)).round().astype(int))
+        index = self.subset_index(count)
         return Sequences(**{**self.__dict__, **{k: v[index] for k, v in self.__dict__.items()
                                                 if isinstance(v, np.ndarray)}})
 

@@ -62,8 +62,12 @@ class OpenSystem:
         return TWO_PI * (self.device.transmons[transmon].f01_GHz - self.device.carrier_GHz(carrier))
 
     def open_transmon(self, transmon: str, carrier: str):
-        return open_transmon(driven_transmon(self.device, transmon, carrier, self.levels),
-                             self.noise[transmon], self.detunings[transmon])
+        """The Liouvillian pieces of ``transmon`` under ``carrier`` (built once per system: QuTiP per member is slow)."""
+        key = ("open", transmon, carrier)
+        if key not in self._idle_l0:
+            self._idle_l0[key] = open_transmon(driven_transmon(self.device, transmon, carrier, self.levels),
+                                               self.noise[transmon], self.detunings[transmon])
+        return self._idle_l0[key]
 
     def idle(self, transmon: str, duration_ns: float) -> np.ndarray:
         """Free evolution of every member in the qubit frame (M, D, D), exact.
