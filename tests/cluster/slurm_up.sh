@@ -21,8 +21,8 @@
 # step drops SLURM_* variables, SLURM_CONF included, before its nested `srun`, which then reads the
 # default path. The script refuses to run where /etc/slurm/slurm.conf exists and is not its own link.
 #
-# Environment: WAHWAH_SLURM_DIR (state folder; default a new /tmp/wahwah-slurm.XXXXXX, removed at
-# exit unless WAHWAH_SLURM_KEEP=1), WAHWAH_SLURM_CPUS (default 2), WAHWAH_SLURM_PORT (slurmctld's
+# Environment: WAHWAH_SLURM_DIR (state folder, kept; default a new /tmp/wahwah-slurm.XXXXXX, removed
+# at exit unless WAHWAH_SLURM_KEEP=1), WAHWAH_SLURM_CPUS (default 2), WAHWAH_SLURM_PORT (slurmctld's
 # port, slurmd uses the next; default 6817).
 set -euo pipefail
 
@@ -35,7 +35,29 @@ if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null || ! comm
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends slurm-wlm munge >/dev/null
 fi
 
-STATE=${WAHWAH_SLURM_DIR:-$(mktemp -d /tmp/wahwah-slurm.XXXXXX)}
+ETC_CONF=/etc/slurm/slurm.conf
+if [ -e "$ETC_CONF" ] || [ -L "$ETC_CONF" ]; then
+  # a link left by an earlier run of this script (dangling, or to a file with its marker) may go,
+  # unless that cluster is still up
+  other=$(dirname "$(readlink "$ETC_CONF" || echo /nonexistent/x)")
+  if [ -L "$ETC_CONF" ] && [ -f "$other/slurmctld.pid" ] && kill -0 "$(cat "$other/slurmctld.pid")" 2>/dev/null; then
+    echo "slurm_up.sh: another test cluster is up (state $other); stop it first" >&2
+    exit 2
+  elif [ -L "$ETC_CONF" ] && { [ ! -e "$ETC_CONF" ] || head -n 1 "$ETC_CONF" | grep -q '^# wahwah test cluster'; }; then
+    rm -f "$ETC_CONF"
+  else
+    echo "slurm_up.sh: $ETC_CONF exists: this machine has a SLURM of its own; not touching it" >&2
+    exit 2
+  fi
+fi
+
+# a state folder given by WAHWAH_SLURM_DIR is kept; one made here is removed at exit
+OWN_STATE=0
+if [ -z "${WAHWAH_SLURM_DIR:-}" ]; then
+  WAHWAH_SLURM_DIR=$(mktemp -d /tmp/wahwah-slurm.XXXXXX)
+  OWN_STATE=1
+fi
+STATE=$WAHWAH_SLURM_DIR
 mkdir -p "$STATE"/{munge,ctld,spool,log}
 chmod 700 "$STATE/munge"
 STATE=$(cd "$STATE" && pwd)
@@ -46,16 +68,6 @@ CPUS=${WAHWAH_SLURM_CPUS:-2}
 # the memory slurmd itself detects (the node is drained if slurm.conf claims more)
 MEM=$(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p')
 SOCKET=$STATE/munge/munge.socket
-ETC_CONF=/etc/slurm/slurm.conf
-if [ -e "$ETC_CONF" ] || [ -L "$ETC_CONF" ]; then
-  # a link left by an earlier run of this script (dangling, or to a file with its marker) may go
-  if [ -L "$ETC_CONF" ] && { [ ! -e "$ETC_CONF" ] || head -n 1 "$ETC_CONF" | grep -q '^# wahwah test cluster'; }; then
-    rm -f "$ETC_CONF"
-  else
-    echo "slurm_up.sh: $ETC_CONF exists: this machine has a SLURM of its own; not touching it" >&2
-    exit 2
-  fi
-fi
 
 teardown() {
   local rc=$?
@@ -74,7 +86,7 @@ teardown() {
     kill -9 "$pid" 2>/dev/null || true
   done
   [ "$(readlink "$ETC_CONF" 2>/dev/null)" != "$STATE/slurm.conf" ] || rm -f "$ETC_CONF"
-  if [ "${WAHWAH_SLURM_KEEP:-0}" = 1 ]; then
+  if [ "$OWN_STATE" = 0 ] || [ "${WAHWAH_SLURM_KEEP:-0}" = 1 ]; then
     echo "slurm_up.sh: cluster stopped; state kept in $STATE" >&2
   else
     rm -rf "$STATE"
