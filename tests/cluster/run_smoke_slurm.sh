@@ -12,6 +12,7 @@
 # went through sbatch and completed (SLURM's jobcomp records, job comments) and that the outputs equal
 # the reference's, and tears the cluster down. Needs the plugin: python -m pip install -e ".[cluster]".
 # Exit status 0 only if the run and both checks pass; the Snakemake log stays in SCRATCH.
+# WAHWAH_SLURM_FAILURES=1 then runs tests/cluster/failure_cases.sh there (jobs SLURM ends: about 3 min more).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 
@@ -31,10 +32,12 @@ if [ "${1:-}" = --inside ]; then  # the part that runs on the cluster (SLURM_CON
   echo "run_smoke_slurm.sh: SLURM run done in $(( $(date +%s) - start )) s" >&2
   squeue --states=all --noheader -o '%i|%k' >squeue.txt
   cp "$WAHWAH_SLURM_DIR/jobcomp.txt" jobcomp.txt
-  exec python "$ROOT/tests/cluster/check_slurm_run.py" --log smoke_slurm.log --jobcomp jobcomp.txt \
+  python "$ROOT/tests/cluster/check_slurm_run.py" --log smoke_slurm.log --jobcomp jobcomp.txt \
     --squeue squeue.txt --localrules "$(cd "$ROOT/tests/cluster" && python -c \
       'import sys, workflow_rules; print(",".join(sorted(workflow_rules.localrules(sys.argv[1]))))' "$SCRATCH")" \
-    results "$REFERENCE"
+    results "$REFERENCE" || exit 1
+  [ "${WAHWAH_SLURM_FAILURES:-0}" != 1 ] || exec "$ROOT/tests/cluster/failure_cases.sh" "$SCRATCH" "$REFERENCE"
+  exit 0
 fi
 
 [ $# -ge 1 ] && [ -d "$1" ] || { echo "usage: $0 REFERENCE_RESULTS [SCRATCH]" >&2; exit 2; }
