@@ -91,14 +91,17 @@ def test_percentile_counts_ties_half():
 def test_scorecard_rows_get_the_sampling_percentile():
     rows = pd.DataFrame({"quantity": ["alternating-RB EPS of Qb with Qa DRAG, tg = 16 ns (shortest t_s = 72 ns)",
                                       "minimal standard-RB EPS, Qb DRAG, tg = 16 ns (t_s = 36 ns)",
-                                      "minimal standard-RB EPS, Qb DRAG, tg = 20 ns (t_s = 44 ns)"]})
-    summary = pd.DataFrame({"case": ["qb_alternating_drag", "qb_alternating_drag", "qb_standard"],
-                            "model": ["leakage", "standard", "standard"], "paper_estimator": [True, False, True],
-                            "pauli_set": "experiment", "shots": 1000, "sampling_percentile": [0.5, 40.0, 60.0]})
+                                      "minimal standard-RB EPS, Qb DRAG, tg = 20 ns (t_s = 44 ns)",
+                                      "minimal standard-RB EPS, Qa DRAG, tg = 16 ns (t_s = 52 ns)"]})
+    summary = pd.DataFrame({"case": ["qb_alternating_drag", "qb_alternating_drag", "qb_standard", "qa_standard"],
+                            "model": ["leakage", "standard", "standard", "standard"],
+                            "paper_estimator": [True, False, True, True], "ts_ns": [72.0, 72.0, 36.0, 36.0],
+                            "pauli_set": "experiment", "shots": 1000, "sampling_percentile": [0.5, 40.0, 60.0, 50.0]})
     out = with_sampling(rows, summary, 16.0)
     assert out.sampling_percentile.iloc[0] == 0.5 and out.sampling_verdict.iloc[0] == "inconsistent"
     assert out.sampling_percentile.iloc[1] == 60.0 and out.sampling_verdict.iloc[1] == "consistent"
     assert np.isnan(out.sampling_percentile.iloc[2])
+    assert np.isnan(out.sampling_percentile.iloc[3])  # the minimum sits at another t_s than the protocol's
 
 
 @pytest.mark.parametrize("change, key, message", [

@@ -303,8 +303,9 @@ SAMPLING_ROWS = {"minimal standard-RB EPS, Qb DRAG, tg = {tg} ns": "qb_standard"
 
 def with_sampling(rows: pd.DataFrame, summary: pd.DataFrame, main_tg: float) -> pd.DataFrame:
     """RB scorecard rows with ``sampling_percentile``: where the paper's value falls in the distribution of the
-    paper's estimator over repeats of its protocol (estimator_summary.csv: first Pauli set and shot count), and
-    ``sampling_verdict``: consistent when inside the central 95 %, else inconsistent."""
+    paper's estimator over repeats of its protocol (estimator_summary.csv: first Pauli set and shot count, each
+    case's shortest t_s; a row quoting another t_s is left out), and ``sampling_verdict``: consistent when
+    inside the central 95 %, else inconsistent."""
     out = rows.copy()
     out["sampling_percentile"], out["sampling_verdict"] = np.nan, ""
     own = summary[summary.paper_estimator.astype(bool)]
@@ -313,9 +314,13 @@ def with_sampling(rows: pd.DataFrame, summary: pd.DataFrame, main_tg: float) -> 
     own = own[(own.pauli_set == own.pauli_set.iloc[0]) & (own.shots == own.shots.iloc[0])]
     for pattern, case in SAMPLING_ROWS.items():
         prefix = pattern.format(tg=f"{main_tg:g}")
-        hit = out.quantity.str.startswith(prefix)
         row = own[own.case == case]
-        if hit.any() and not row.empty:
+        if row.empty:
+            continue
+        # a row quoting another t_s (a minimum away from the shortest step) is not the protocol's number
+        ts = out.quantity.str.extract(r"t_s = ([\d.]+) ns", expand=False).astype(float)
+        hit = out.quantity.str.startswith(prefix) & (ts.isna() | np.isclose(ts, float(row.ts_ns.iloc[0])))
+        if hit.any():
             pct = float(row.sampling_percentile.iloc[0])
             out.loc[hit, "sampling_percentile"] = pct
             out.loc[hit, "sampling_verdict"] = "consistent" if 2.5 <= pct <= 97.5 else "inconsistent"
