@@ -1,6 +1,6 @@
 """Benchmark of rule rb_fit's fits: all cases of a decays file batched (fit_cases) against one case at a time.
 
-    OMP_NUM_THREADS=1 PYTHONPATH=src python benchmarks/bench_rb_fit.py results/rb/decays/tg16_experiment.npz [--repeat 3]
+    OMP_NUM_THREADS=1 python benchmarks/bench_rb_fit.py results/rb/decays/tg16_experiment.npz [--repeat 3]
 
 Both ways fit every case with every model and its bootstrap (config ``rb.bootstrap_resamples``
 and ``rb.seed`` as the rule) and must agree: the script checks that the point estimates are equal

@@ -84,7 +84,8 @@ def make_panel(device: Device, tg_ns: float, theta: str, pulses: dict, numerics:
         op_a=driven_transmon(device, drive, drive, levels), op_b=driven_transmon(device, spectator, drive, levels),
         lambda1=float(device.lambdas(drive, drive, levels)[0]), tg_ns=float(tg_ns), theta=THETAS[theta],
         sigma_ns=pulses["sigma_over_tg"] * float(tg_ns), edge_offset=pulses["edge_offset"],
-        dt_ns=settings.get("dt_ns") or numerics["dt_ns"], n_pulses=settings["n_pulses"], buffer_ns=settings["buffer_ns"],
+        dt_ns=settings.get("dt_ns") or numerics["dt_ns"], n_pulses=settings["n_pulses"],
+        buffer_ns=settings["buffer_ns"],
         n_phases=settings["n_phases"], max_gate_error=settings["max_gate_error"],
         beta_start_ns=settings["beta_start_ns"], tol=settings["calibration_tol"],
         max_iter=settings["max_iterations"])
