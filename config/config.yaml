@@ -126,7 +126,6 @@ rb:                             # randomized benchmarking, Figs. 3 and S4 (confi
     correlation_times_us: [0.95, 1.0, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0]   # scanned, and quasi-static (figure rb_noise)
     target_eps: 0.004           # Q_b minimal standard-RB EPS, t_s = 36 ns (Fig. 3b): consumed by the fit
 
-qpt:                            # process tomography of idling Q_b, Figs. 4 and S5 (config/README.md, "QPT")
 protocol:                       # the paper's RB protocol repeated with fresh seeds (config/README.md, "protocol")
   cases: [qb_alternating_drag, qb_alternating_wahwah_paper, qb_standard, qa_standard]   # at rb's main t_g, shortest t_b
   pauli_sets: [experiment]      # the default run's study: 20 repeats of 40 sequences
@@ -137,9 +136,10 @@ protocol:                       # the paper's RB protocol repeated with fresh se
   full:                         # target `protocol`
     enabled: false              # true: rule all builds it too
     repeats: 200
-    pauli_sets: [experiment, corrected]
+    pauli_sets: [experiment]    # [experiment, corrected]: twice the time
     shots: [200, 1000, 5000]
 
+qpt:                            # process tomography of idling Q_b, Figs. 4 and S5 (config/README.md, "QPT")
   gate_times_ns: [16, 20, 24]   # t_g of the Q_a RB pulses during the idle (each in rb.gate_times_ns)
   t_idle_us: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
   tb_ns: 2.0                    # buffer after each Q_a pulse (back-to-back RB pulses, as in the paper)

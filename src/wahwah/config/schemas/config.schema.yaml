@@ -231,7 +231,7 @@ properties:
             minItems: 1
             uniqueItems: true
             items: {type: string, enum: [experiment, corrected]}
-            default: [experiment, corrected]
+            default: [experiment]
           shots:
             type: array
             minItems: 1
