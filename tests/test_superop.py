@@ -171,3 +171,26 @@ def test_fast_idle_equals_expm(system):
             fast = system.idle(k, t)
             exact = idle_superop(system.open_transmon(k, k).l0, t)
             assert np.abs(fast - exact).max() < 1e-10
+
+
+def test_real_basis_superop_equals_the_complex_expm_path(device, system, pulses):
+    """pulse_superop works in the Hermitian basis (real generators): the same superoperators as exponentiating
+    the complex Liouvillians step by step, and the basis makes every Liouvillian real."""
+    from scipy.linalg import expm
+
+    from wahwah.physics.propagate import _A1, _A2, _NODES, chain, n_steps
+    from wahwah.physics.superop import hermitian_basis
+
+    shape, amp, carrier = pulses[("qa", "wahwah", "pi/2")]
+    ot = system.open_transmon("qb", carrier)
+    u = hermitian_basis(LEVELS)
+    np.testing.assert_allclose(u.conj().T @ u, np.eye(LEVELS**2), atol=1e-14)
+    for x in (ot.l0, ot.lx, ot.ly):
+        assert np.abs(np.imag(u.conj().T @ x @ u)).max() < 1e-12
+    assert np.abs(ot.l0.imag).max() > 1e-3  # complex in the vec basis
+    n = n_steps(shape.tg_ns, DT)
+    h = shape.tg_ns / n
+    gens = [ot.l0[:, None] + np.einsum("n,ij->nij", amp * shape.unit_envelopes(np.arange(n) * h + c * h)[0], ot.lx)
+            + np.einsum("n,ij->nij", amp * shape.unit_envelopes(np.arange(n) * h + c * h)[1], ot.ly) for c in _NODES]
+    steps = expm(h * (_A1 * gens[0] + _A2 * gens[1])) @ expm(h * (_A2 * gens[0] + _A1 * gens[1]))
+    np.testing.assert_allclose(pulse_superop(ot, shape, amp, DT), chain(np.moveaxis(steps, 1, 0)), atol=1e-12)

@@ -325,14 +325,17 @@ class Batch:
         k = self.transmon
         if active is not None and not active.any():
             return self.idle(gate.tg_ns)
-        idled = None if active is None or active.all() else self.system.idle_apply(k, gate.tg_ns, self.v)
+        still = None if active is None or active.all() else ~np.asarray(active)
+        idled = None if still is None else self.system.idle_apply(k, gate.tg_ns, self.v[still])  # those rows only
         angle = np.asarray(phase_rad, dtype=float) + gate.offsets[k] * self.t
         p = np.exp(1j * np.multiply.outer(angle, self._phase_diff))[:, None, :]  # (n, 1, D^2)
         half = self.system.jump(k, gate.tg_ns / 2)
         v = self.v if half is None else half @ self.v
         v = p * member_apply(gate.superops[k], p.conj() * v)
         v = v if half is None else half @ v
-        self.v = v if idled is None else np.where(active[:, None, None], v, idled)
+        if still is not None:
+            v[still] = idled
+        self.v = v
         self.t += gate.tg_ns
         return self
 

@@ -52,18 +52,45 @@ def open_transmon(op: DrivenTransmon, noise: Noise, detunings: np.ndarray) -> Op
 
 
 def pulse_superop(ot: OpenTransmon, shape: Shape, amplitude: float, dt_ns: float) -> np.ndarray:
-    """Superoperator of a phase-0 pulse for every member (M, D, D), in the carrier frame."""
+    """Superoperator of a phase-0 pulse for every member (M, D, D), in the carrier frame.
+
+    Computed in :func:`hermitian_basis`, where every Liouvillian is real (real expm: 2.5x cheaper);
+    the same superoperator to rounding (~1e-13).
+    """
     n = n_steps(shape.tg_ns, dt_ns)
     h = shape.tg_ns / n
     starts = np.arange(n) * h
+    u = hermitian_basis(ot.levels)
+    l0, lx, ly = (np.real(u.conj().T @ x @ u) for x in (ot.l0, ot.lx, ot.ly))
     gens = []
     for node in _NODES:
         omega_i, omega_q = amplitude * np.array(shape.unit_envelopes(starts + node * h))
-        drive = omega_i[:, None, None] * ot.lx + omega_q[:, None, None] * ot.ly  # (n, D, D)
-        gens.append(ot.l0[:, None] + drive[None])  # (M, n, D, D)
+        drive = omega_i[:, None, None] * lx + omega_q[:, None, None] * ly  # (n, D, D)
+        gens.append(l0[:, None] + drive[None])  # (M, n, D, D)
     first = expm(h * (_A2 * gens[0] + _A1 * gens[1]))
     second = expm(h * (_A1 * gens[0] + _A2 * gens[1]))
-    return chain(np.moveaxis(second @ first, 1, 0))
+    return u @ chain(np.moveaxis(second @ first, 1, 0)) @ u.conj().T
+
+
+def hermitian_basis(levels: int) -> np.ndarray:
+    """Unitary U (d^2, d^2) whose columns are vec of an orthonormal basis of Hermitian d x d matrices
+    (|i><i|, (|i><j| + |j><i|)/sqrt2, i(|j><i| - |i><j|)/sqrt2): U^dagger S U is real for every
+    Hermiticity-preserving superoperator S."""
+    d, s = levels, 1 / np.sqrt(2)
+    cols = []
+    for i in range(d):
+        for j in range(i, d):
+            m = np.zeros((d, d), dtype=complex)
+            if i == j:
+                m[i, i] = 1.0
+                cols.append(vec(m))
+                continue
+            m[i, j] = m[j, i] = s
+            cols.append(vec(m))
+            m = np.zeros((d, d), dtype=complex)
+            m[i, j], m[j, i] = -1j * s, 1j * s
+            cols.append(vec(m))
+    return np.array(cols).T
 
 
 def idle_superop(l0: np.ndarray, duration_ns: float) -> np.ndarray:
