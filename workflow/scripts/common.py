@@ -37,3 +37,11 @@ def resolved_noise(snakemake, settings: dict) -> dict:
         return settings
     fit = json.loads(Path(snakemake.input.correlation[0]).read_text())
     return {**settings, "correlation_time_us": {k: fit[k] if v == "fitted" else v for k, v in taus.items()}}
+
+
+def rb_system_of(snakemake):
+    """(open system at the RB bias point with the virtual-Z stage's omega_01^b coupling to Q_a, that coupling)."""
+    from wahwah.experiments.virtualz import with_coupling
+
+    coupling = json.loads(Path(snakemake.input.coupling).read_text())["used"]
+    return with_coupling(open_system_of(snakemake, snakemake.params.rb["bias_point"]), "qb", "qa", coupling), coupling

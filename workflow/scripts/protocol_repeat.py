@@ -1,23 +1,20 @@
 """The paper's RB protocol repeated with fresh seeds for one case and Pauli set (issue 19, §2): fits of every repeat."""
 
-import json
 import time
 
 import numpy as np
 import pandas as pd
 
-from common import logger, open_system_of
+from common import logger, rb_system_of
 from wahwah.analysis.protocol import fit_repeats
 from wahwah.experiments.protocol import PROTOCOL_CASES, protocol_case, read_out, run_protocol
 from wahwah.experiments.rb import buffers, compensation, pulse_pairs
-from wahwah.experiments.virtualz import with_coupling
 from wahwah.io import write_table
 
 log = logger(snakemake)
 p, w = snakemake.params, snakemake.wildcards
 rb, s, proto = p.rb, p.settings, p.protocol
-coupling = json.load(open(snakemake.input.coupling))["used"]
-system = with_coupling(open_system_of(snakemake, rb["bias_point"]), "qb", "qa", coupling)
+system, coupling = rb_system_of(snakemake)
 table = pd.read_csv(snakemake.input.gates)
 pulses = pulse_pairs(system, table, s["cache_dir"])
 case, target = protocol_case(w.case, rb["drag_parameters"])

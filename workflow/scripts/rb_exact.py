@@ -1,23 +1,20 @@
 """Exact RB quantities of every case at one t_g and Pauli set (issue 19, §1): leakage, seepage, decay
 eigenvalues, asymptote and the exact expected decay, from the RB stage's cached superoperators."""
 
-import json
 import time
 
 import pandas as pd
 
-from common import logger, open_system_of
+from common import logger, rb_system_of
 from wahwah.analysis.leakage_rates import exact_cases
 from wahwah.experiments.rb import pulse_pairs, rb_cases
-from wahwah.experiments.virtualz import with_coupling
 from wahwah.io import write_table
 
 log = logger(snakemake)
 p = snakemake.params
 rb, s = p.rb, p.settings
 tg, pauli = float(snakemake.wildcards.tg), snakemake.wildcards.pauli
-coupling = json.load(open(snakemake.input.coupling))["used"]
-system = with_coupling(open_system_of(snakemake, rb["bias_point"]), "qb", "qa", coupling)
+system, coupling = rb_system_of(snakemake)
 table = pd.read_csv(snakemake.input.gates)
 start = time.perf_counter()
 pulses = pulse_pairs(system, table, s["cache_dir"])
