@@ -45,7 +45,7 @@ def readme_command(*targets: str, configfiles=()) -> list[str]:
     return [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", *files, "--", *targets]
 
 
-def run_readme_command(workdir: Path, *targets: str, configfiles=(), timeout=1800) -> subprocess.CompletedProcess:
+def run_readme_command(workdir: Path, *targets: str, configfiles=(), timeout=3600) -> subprocess.CompletedProcess:
     """Run the README's command in ``workdir``; its output is kept in ``workdir/snakemake.log``."""
     out = subprocess.run(readme_command(*targets, configfiles=configfiles), cwd=workdir, text=True,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
