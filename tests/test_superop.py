@@ -194,3 +194,16 @@ def test_real_basis_superop_equals_the_complex_expm_path(device, system, pulses)
             + np.einsum("n,ij->nij", amp * shape.unit_envelopes(np.arange(n) * h + c * h)[1], ot.ly) for c in _NODES]
     steps = expm(h * (_A1 * gens[0] + _A2 * gens[1])) @ expm(h * (_A2 * gens[0] + _A1 * gens[1]))
     np.testing.assert_allclose(pulse_superop(ot, shape, amp, DT), chain(np.moveaxis(steps, 1, 0)), atol=1e-12)
+
+
+def test_numpy_liouvillian_is_qutips(device, system):
+    """open_transmon builds its Liouvillians without QuTiP: the same matrices as qutip.liouvillian."""
+    from wahwah.physics.superop import liouvillian
+
+    op = driven_transmon(device, "qb", "qa", LEVELS)
+    c_ops = collapse_operators(system.noise["qb"], LEVELS)
+    assert len(c_ops) == 3
+    h = qutip.Qobj(op.h0) + 0.01 * qutip.num(LEVELS)
+    want = qutip.liouvillian(h, c_ops).full()
+    np.testing.assert_allclose(liouvillian(h.full(), [c.full() for c in c_ops]), want, atol=1e-15)
+    np.testing.assert_allclose(liouvillian(op.hx), qutip.liouvillian(qutip.Qobj(op.hx)).full(), atol=1e-15)

@@ -130,12 +130,19 @@ def collapse_operators(noise: Noise, levels: int) -> list[qutip.Qobj]:
     relax with the harmonic scaling l/T1. Dephasing sqrt(2 gamma_phi) n.
     """
     import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
+    return [qutip.Qobj(c) for c in collapse_matrices(noise, levels)]
+
+
+def collapse_matrices(noise: Noise, levels: int) -> list[np.ndarray]:
+    """:func:`collapse_operators` as numpy arrays (levels x levels)."""
     ops = []
     for l in range(1, levels):
         rate = {1: 1.0 / noise.T1_ns, 2: 1.0 / noise.T1_21_ns}.get(l, l / noise.T1_ns)
-        ops.append(np.sqrt(rate) * qutip.basis(levels, l - 1) * qutip.basis(levels, l).dag())
+        c = np.zeros((levels, levels), dtype=complex)
+        c[l - 1, l] = np.sqrt(rate)
+        ops.append(c)
     if noise.gamma_phi > 0:
-        ops.append(np.sqrt(2.0 * noise.gamma_phi) * qutip.num(levels))
+        ops.append(np.sqrt(2.0 * noise.gamma_phi) * np.diag(np.arange(levels)).astype(complex))
     return ops
 
 

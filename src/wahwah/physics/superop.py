@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import expm
 
-from wahwah.physics.decoherence import Noise, collapse_operators
+from wahwah.physics.decoherence import Noise, collapse_matrices, collapse_operators
 from wahwah.physics.model import DrivenTransmon, number_operator
 from wahwah.physics.propagate import _A1, _A2, _NODES, chain, n_steps
 from wahwah.physics.pulses import Shape, rotate
@@ -40,15 +40,23 @@ class OpenTransmon:
 
 
 def open_transmon(op: DrivenTransmon, noise: Noise, detunings: np.ndarray) -> OpenTransmon:
-    """Liouvillian pieces of ``op`` with ``noise``; member m adds detunings[m] * n to H."""
-    import qutip  # imported where used: QuTiP costs a second per process, and most jobs never need it
+    """Liouvillian pieces of ``op`` with ``noise``; member m adds detunings[m] * n to H (numpy, QuTiP's
+    column-stacking convention: tested against ``qutip.liouvillian``)."""
     d = op.levels
-    c_ops = collapse_operators(noise, d)
-    n = qutip.Qobj(np.diag(number_operator(d)))
-    l0 = np.array([qutip.liouvillian(qutip.Qobj(op.h0) + float(dw) * n, c_ops).full() for dw in detunings])
-    lx = qutip.liouvillian(qutip.Qobj(op.hx)).full()
-    ly = qutip.liouvillian(qutip.Qobj(op.hy)).full()
-    return OpenTransmon(l0, lx, ly)
+    c_ops = collapse_matrices(noise, d)
+    n = np.diag(number_operator(d)).astype(complex)
+    l0 = np.array([liouvillian(op.h0 + float(dw) * n, c_ops) for dw in detunings])
+    return OpenTransmon(l0, liouvillian(op.hx), liouvillian(op.hy))
+
+
+def liouvillian(h: np.ndarray, c_ops: list[np.ndarray] = ()) -> np.ndarray:
+    """L (d^2, d^2) of drho/dt = -i[H, rho] + sum_c D[c] rho on column-stacked vec(rho): vec(A rho B) = (B^T kron A) vec(rho)."""
+    eye = np.eye(h.shape[0])
+    out = -1j * (np.kron(eye, h) - np.kron(h.T, eye))
+    for c in c_ops:
+        cdc = c.conj().T @ c
+        out = out + np.kron(c.conj(), c) - 0.5 * np.kron(eye, cdc) - 0.5 * np.kron(cdc.T, eye)
+    return out
 
 
 def pulse_superop(ot: OpenTransmon, shape: Shape, amplitude: float, dt_ns: float) -> np.ndarray:
