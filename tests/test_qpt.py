@@ -92,11 +92,8 @@ def test_cptp_fit_repairs_a_noisy_inversion():
     assert np.abs(r - truth).max() < 0.1
 
 
-@pytest.fixture(scope="module")
-def ideal_chain(device):
-    """Noise-free Q_b with ideal 01 and 12 pulses: the simulated protocol must invert to the engine's channel."""
-    zero = {k: Noise(np.inf, np.inf, 0.0, 0.0) for k in ("qa", "qb")}
-    system = open_system(device, OPEN_LEVELS, DT_NS, 4.0, 1e-4, noise=zero)
+def ideal_qb_gates(system):
+    """Ideal 01 and 12 pi and pi/2 rotations of Q_b (t_g = 16 ns of free decay around them), by (kind, theta)."""
     gates = {}
     for kind, carrier in (("01", "qb"), ("12", "qb12")):
         for theta, angle in (("pi", np.pi), ("pi/2", np.pi / 2)):
@@ -104,6 +101,15 @@ def ideal_chain(device):
             block = slice(0, 2) if kind == "01" else slice(1, 3)
             u[block, block] = ideal_gate(PULSE, 0.0, angle)
             gates[(kind, theta)] = ideal_gate_superops(system, carrier, u, 16.0)
+    return gates
+
+
+@pytest.fixture(scope="module")
+def ideal_chain(device):
+    """Noise-free Q_b with ideal 01 and 12 pulses: the simulated protocol must invert to the engine's channel."""
+    zero = {k: Noise(np.inf, np.inf, 0.0, 0.0) for k in ("qa", "qb")}
+    system = open_system(device, OPEN_LEVELS, DT_NS, 4.0, 1e-4, noise=zero)
+    gates = ideal_qb_gates(system)
     return system, TransmonPulses("qb", gates, {k: 0.0 for k in gates})
 
 
@@ -152,13 +158,7 @@ def test_pre_rotation_populations_match_the_propagated_rotations(device):
     system = open_system(device, OPEN_LEVELS, DT_NS, 1.0, 1e-3, correlation_time_us={"qb": 2.0},
                          telegraph_states=4)
     assert system.jumps["qb"] is not None
-    gates = {}
-    for kind, carrier in (("01", "qb"), ("12", "qb12")):
-        for theta, angle in (("pi", np.pi), ("pi/2", np.pi / 2)):
-            u = np.eye(3, dtype=complex)
-            block = slice(0, 2) if kind == "01" else slice(1, 3)
-            u[block, block] = ideal_gate(PULSE, 0.0, angle)
-            gates[(kind, theta)] = ideal_gate_superops(system, carrier, u, 16.0)
+    gates = ideal_qb_gates(system)
     pulses = TransmonPulses("qb", gates, {("01", "pi"): 0.3, ("01", "pi/2"): -0.2, ("12", "pi"): 0.1,
                                           ("12", "pi/2"): 0.05})
     ground = np.zeros(system.levels)
