@@ -33,6 +33,13 @@ def chip():
     return load_device(CHIP, 1)
 
 
+@pytest.fixture(scope="module")
+def short_system(chip):
+    """The open system with the noise ensemble for sequences up to 1 us (Q_b: 7 members, not 4 us's 28): the
+    pair's equivalences hold member by member, so the member count sets only the cost."""
+    return open_system(chip, LEVELS, 0.2, 1.0, 1e-4)
+
+
 def coefficient(dev, tone, frame, which):
     return lambda t: float(tone_quadratures(dev, tone, frame, np.array([t]))[which][0])
 
@@ -113,9 +120,9 @@ def test_open_two_carriers_match_mesolve(chip):
     assert np.abs(s - ref).max() < 1e-9
 
 
-def test_relative_phase_interpolation_converges(chip, rng):
+def test_relative_phase_interpolation_converges(chip, short_system, rng):
     """The pair's interpolant in the relative phase against direct computation at random phases."""
-    system = open_system(chip, LEVELS, 0.2, 4.0, 1e-4)
+    system = short_system
     first = Tone("qa", Shape(16.0, 0.0, 0.0, 0.6), 0.2)
     second = Tone("qb", Shape(16.0, 0.0, 0.0, 0.7), 0.22)
     theta = rng.uniform(0, 2 * np.pi, (2, 3))
@@ -134,9 +141,9 @@ def test_relative_phase_interpolation_converges(chip, rng):
         phase_grid(4)
 
 
-def test_pair_pulse_on_a_batch_starts_anywhere(chip):
+def test_pair_pulse_on_a_batch_starts_anywhere(chip, short_system):
     """A pair started at t0 on a Batch = direct computation of the pulses started at t0 (own frames)."""
-    system = open_system(chip, LEVELS, 0.2, 4.0, 1e-4)
+    system = short_system
     first, second = Tone("qa", Shape(16.0, beta_ns=0.6), 0.2), Tone("qb", Shape(16.0, beta_ns=0.7), 0.22)
     pair = pair_superops(system, first, second, ("qa", "qb"), 11)
     phases = (np.array([0.3, 2.0]), np.array([1.5, -0.4]))
