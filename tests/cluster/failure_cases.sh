@@ -6,7 +6,7 @@
 #
 # SCRATCH: a finished smoke run through SLURM (run_smoke_slurm.sh's folder); REFERENCE: the local
 # smoke run's results/. Two cases on the two Fig. S3 landscape jobs (about a minute each):
-#   1. memory limit too low: --set-resources landscape:mem_mb=300 (a job step holds about 460 MB),
+#   1. memory limit too low: --set-resources landscape:mem_mb=100 (less than Snakemake alone needs),
 #   2. scancel of a running job.
 # Prints what happened; exits 1 if any expectation fails.
 set -uo pipefail
@@ -23,9 +23,9 @@ no_partial() {  # no output of the ended job and no temporary file of an atomic 
   [ ! -e "$1" ] && ! ls -A "$(dirname "$1")" | grep -q "^\.$(basename "$1")\."
 }
 
-echo "case 1: memory limit too low (landscape mem_mb=300)"
+echo "case 1: memory limit too low (landscape mem_mb=100)"
 rm -f "$A" "$B"
-"${SM[@]}" "$A" --set-resources landscape:mem_mb=300 >failure_memory.log 2>&1
+"${SM[@]}" "$A" --set-resources landscape:mem_mb=100 >failure_memory.log 2>&1
 expect "the run fails" test $? -ne 0
 expect "it names SLURM's state" grep -q "SLURM-job '[0-9]*' failed, SLURM status is: 'FAILED'" failure_memory.log
 expect "... of rule landscape" grep -q '^Error in rule landscape:' failure_memory.log
