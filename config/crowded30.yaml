@@ -47,3 +47,6 @@ qpt:
 
 inference:
   enabled: false              # no measurements of this chip to calibrate the couplings on (config/README.md, "Inference")
+
+protocol:                     # the repeated RB protocol: this chip's Wah-Wah pulses are the optimised ones
+  cases: [qb_alternating_drag, qb_alternating_wahwah_optimised, qb_standard, qa_standard]
