@@ -19,6 +19,10 @@ import pandas as pd
 from wahwah import __version__
 
 
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
 @contextmanager
 def atomic_path(path: str | Path):
     """Yield a temporary path beside ``path``; move it into place only on success."""
@@ -28,6 +32,7 @@ def atomic_path(path: str | Path):
     os.close(fd)
     try:
         yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp's 0600 would hide results from the user's group on a cluster
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
