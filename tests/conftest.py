@@ -2,6 +2,7 @@
 smoke workflow built once per session."""
 
 import os
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,8 @@ from wahwah.control.gates import calibrate
 from wahwah.physics.model import driven_pair, driven_transmon
 from wahwah.physics.pulses import THETAS, Shape
 from smoke import shared_build
+
+_BUILD = pytest.StashKey[threading.Thread]()
 
 ROOT = Path(__file__).resolve().parents[1]
 DEVICE_FILE = ROOT / "config" / "devices" / "vesterinen2014.yaml"
@@ -83,11 +86,41 @@ def rng():
     return np.random.default_rng(20140601)
 
 
+def _smoke_base(config) -> Path:
+    """The folder shared by all pytest-xdist workers of this session (the session's own without xdist)."""
+    base = config._tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Start the shared smoke build in the background as soon as a selected test needs it.
+
+    The build (two cores for a few minutes) then overlaps the unit tests instead of waiting for the
+    alphabetically last modules; the ``smoke_build`` fixture waits for it.
+    """
+    if any("smoke_build" in getattr(item, "fixturenames", ()) for item in items):
+        thread = threading.Thread(target=_build_quietly, args=(_smoke_base(config),), daemon=True)
+        thread.start()
+        config.stash[_BUILD] = thread
+
+
+def _build_quietly(base: Path) -> None:
+    try:
+        shared_build(base)
+    except Exception:  # noqa: BLE001 - the fixture reports the failure (shared_build keeps it)
+        pass
+
+
+def pytest_sessionfinish(session):
+    thread = session.config.stash.get(_BUILD, None)
+    if thread is not None:
+        thread.join()
+
+
 @pytest.fixture(scope="session")
-def smoke_build(tmp_path_factory):
+def smoke_build(pytestconfig):
     """The smoke workflow, built once per test session (all pytest-xdist workers) by the README's command.
 
     Tests read it; a test that changes it works on a copy (``smoke.copy_build``).
     """
-    base = tmp_path_factory.getbasetemp()
-    return shared_build(base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base)
+    return shared_build(_smoke_base(pytestconfig))

@@ -71,5 +71,5 @@ chip:                           # the chip stage, reduced (seconds): CI builds i
     optimal_max_iterations: 5
   simultaneous:                 # simultaneous gates and RB: few relative phases, a short joint optimisation
     relative_phases: 8
-    phase_points: 11
+    phase_points: 5             # the pair's relative-phase interpolant: exact enough for a smoke run
     joint: {basis: 4, phases: 3, max_iterations: 10}
