@@ -12,7 +12,6 @@ from __future__ import annotations
 import fcntl
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import time
@@ -53,29 +52,50 @@ def run_readme_command(workdir: Path, *targets: str, configfiles=(), timeout=360
     return out
 
 
-def interrupted_run(workdir: Path, *targets: str, when: str, sig: int, group: bool = False) -> int:
-    """Start the README's command, send ``sig`` once ``when`` (a path under ``workdir``) exists; its exit code.
+def descendants(pid: int) -> list[int]:
+    """Every process below ``pid``, started by any of its threads (Linux /proc)."""
+    children = []
+    for task in Path(f"/proc/{pid}/task").glob("*"):
+        try:
+            children += map(int, (task / "children").read_text().split())
+        except (FileNotFoundError, ProcessLookupError):
+            pass
+    return [d for c in children for d in (c, *descendants(c))]
+
+
+def running_job(pid: int, script: str) -> bool:
+    """Whether a job running the workflow script ``script`` (e.g. 'landscape') is among ``pid``'s processes."""
+    for d in descendants(pid):
+        try:
+            if f".{script}.py" in Path(f"/proc/{d}/cmdline").read_text():
+                return True
+        except (FileNotFoundError, ProcessLookupError):
+            pass
+    return False
+
+
+def start_and_wait_for_job(workdir: Path, *targets: str, script: str, **popen) -> subprocess.Popen:
+    """Start the README's command; return once a job of ``script`` is running (so a signal lands mid-job)."""
+    proc = subprocess.Popen(readme_command(*targets), cwd=workdir, start_new_session=True, **popen)
+    deadline = time.monotonic() + 900
+    while not running_job(proc.pid, script):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            raise RuntimeError(f"the run ended (code {proc.returncode}) before a {script} job ran")
+        time.sleep(0.05)
+    return proc
+
+
+def interrupted_run(workdir: Path, *targets: str, script: str, sig: int, group: bool = False) -> int:
+    """The README's command, sent ``sig`` while a job of ``script`` runs; its exit code.
 
     ``group`` sends the signal to the whole process group (Snakemake and its running jobs), as a killed
     terminal or a job scheduler does; otherwise only Snakemake's own process gets it.
     """
-    proc = subprocess.Popen(readme_command(*targets), cwd=workdir, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
-    deadline = time.monotonic() + 900
-    while not (workdir / when).exists():
-        if proc.poll() is not None or time.monotonic() > deadline:
-            proc.kill()
-            raise RuntimeError(f"the run ended (code {proc.returncode}) before {when} appeared")
-        time.sleep(0.05)
+    proc = start_and_wait_for_job(workdir, *targets, script=script, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
     os.killpg(proc.pid, sig) if group else proc.send_signal(sig)
-    try:
-        return proc.wait(timeout=300)
-    finally:
-        if sig == signal.SIGKILL and not group:  # the orphaned jobs of a killed Snakemake: end them too
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
+    return proc.wait(timeout=300)
 
 
 def content_files(workdir: Path) -> dict[str, bytes]:

@@ -8,16 +8,16 @@ fresh folders are compared in test_workflow.py).
 
 import os
 import signal
-import time
 from pathlib import Path
 
 import pytest
 
-from smoke import content_files, copy_workflow, interrupted_run, run_readme_command
+from smoke import (content_files, copy_workflow, descendants, interrupted_run, run_readme_command,
+                   start_and_wait_for_job)
 
 # a slice of the DAG with tables, NPZ arrays and JSON sidecars: device model, gates, superoperators, a landscape
 TARGETS = ("results/device/bias1.json", "results/superops/bias1.csv", "results/landscape/bias1_tg16_pi.npz")
-MID_RUN = "results/gates/bias1.csv"  # exists once the superoperator and landscape jobs can start
+JOB = "landscape"  # the signal lands while a landscape job runs (seconds long, writes an NPZ)
 
 
 def same_bytes(work: Path, reference: Path) -> None:
@@ -33,22 +33,11 @@ def resume(work: Path) -> None:
     assert out.returncode == 0, out.stdout[-3000:]
 
 
-def descendants(pid: int) -> list[int]:
-    """Every process below ``pid``, started by any of its threads (Linux /proc)."""
-    children = []
-    for task in Path(f"/proc/{pid}/task").glob("*"):
-        try:
-            children += map(int, (task / "children").read_text().split())
-        except (FileNotFoundError, ProcessLookupError):
-            pass
-    return [d for c in children for d in (c, *descendants(c))]
-
-
 @pytest.mark.parametrize("sig, group", [(signal.SIGINT, False), (signal.SIGTERM, False), (signal.SIGKILL, True)],
                          ids=["SIGINT", "SIGTERM", "SIGKILL-all"])
 def test_interrupted_run_resumes_to_the_same_bytes(smoke_build, tmp_path, sig, group):
     work = copy_workflow(tmp_path)
-    assert interrupted_run(work, *TARGETS, when=MID_RUN, sig=sig, group=group) != 0
+    assert interrupted_run(work, *TARGETS, script=JOB, sig=sig, group=group) != 0
     assert not all((work / t).exists() for t in TARGETS), "the run finished before the interrupt"
     resume(work)
     same_bytes(work, smoke_build)
@@ -58,15 +47,9 @@ def test_a_killed_job_fails_the_run_and_the_same_command_completes_it(smoke_buil
     """SIGKILL of a running job (say, the out-of-memory killer): the run stops naming it, a rerun completes."""
     import subprocess
 
-    from smoke import readme_command
-
     work = copy_workflow(tmp_path)
-    proc = subprocess.Popen(readme_command(*TARGETS), cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, start_new_session=True)
-    deadline = time.monotonic() + 900
-    while not (work / MID_RUN).exists() or not descendants(proc.pid):
-        assert proc.poll() is None and time.monotonic() < deadline, "the run ended before a job could be killed"
-        time.sleep(0.05)
+    proc = start_and_wait_for_job(work, *TARGETS, script=JOB, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                  text=True)
     for pid in descendants(proc.pid):
         try:
             os.kill(pid, signal.SIGKILL)
