@@ -64,7 +64,8 @@ STATE=$(cd "$STATE" && pwd)
 PORT=${WAHWAH_SLURM_PORT:-6817}
 NODE=$(hostname -s)
 CPUS=${WAHWAH_SLURM_CPUS:-2}
-[ "$CPUS" -le "$(nproc)" ] || CPUS=$(nproc)
+# nproc --all: plain nproc honours OMP_NUM_THREADS, which CI sets to 1
+[ "$CPUS" -le "$(nproc --all)" ] || CPUS=$(nproc --all)
 # the memory slurmd itself detects (the node is drained if slurm.conf claims more)
 MEM=$(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p')
 SOCKET=$STATE/munge/munge.socket
