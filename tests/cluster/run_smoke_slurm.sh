@@ -21,7 +21,9 @@ if [ "${1:-}" = --inside ]; then  # the part that runs on the cluster (SLURM_CON
   echo "run_smoke_slurm.sh: $(sinfo -V), smoke workflow through SLURM in $SCRATCH" >&2
   start=$(date +%s)
   # the test cluster has no accounting database: no account, job states from squeue (MinJobAge 1 h)
-  if ! snakemake --profile profiles/slurm --configfile tests/config/smoke.yaml --slurm-no-account \
+  # a job SLURM can never schedule (say, more CPUs than the node has) would wait forever: bounded
+  if ! timeout "${WAHWAH_SLURM_TIMEOUT:-1800}" \
+       snakemake --profile profiles/slurm --configfile tests/config/smoke.yaml --slurm-no-account \
        --slurm-status-command squeue --slurm-init-seconds-before-status-checks 5 >smoke_slurm.log 2>&1; then
     grep -A2 '^Error in rule' smoke_slurm.log >&2 || tail -n 40 smoke_slurm.log >&2
     # why SLURM ended the failed jobs (memory, time limit, cancel): their SLURM logs are kept
