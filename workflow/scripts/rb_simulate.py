@@ -1,23 +1,20 @@
 """Simulate every RB case at one t_g and Pauli set, over its t_b scan: decays and per-sequence arrays."""
 
-import json
 import time
 
 import numpy as np
 import pandas as pd
 
-from common import logger, open_system_of
+from common import logger, rb_system_of
 from wahwah.experiments.rb import buffers, compensation, pulse_pairs, rb_cases, run_case
 from wahwah.experiments.rb_sequences import from_arrays
-from wahwah.experiments.virtualz import with_coupling
 from wahwah.io import read_arrays, write_arrays, write_table
 
 log = logger(snakemake)
 p = snakemake.params
 rb, s = p.rb, p.settings
 tg, pauli = float(snakemake.wildcards.tg), snakemake.wildcards.pauli
-coupling = json.load(open(snakemake.input.coupling))["used"]
-system = with_coupling(open_system_of(snakemake, rb["bias_point"]), "qb", "qa", coupling)
+system, coupling = rb_system_of(snakemake)
 table = pd.read_csv(snakemake.input.gates)
 raw, _ = read_arrays(snakemake.input.sequences)
 sequences = {k: from_arrays(raw, k, pauli) for k in ("qa", "qb")}
