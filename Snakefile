@@ -31,6 +31,20 @@ include: "workflow/rules/chip.smk"
 include: "workflow/rules/report.smk"
 
 
+# The issue-19 study of the RB and QPT numbers as the experiment measured them (§2-§4).
+rule protocol:
+    input:
+        PROTOCOL_FULL,
+
+
+localrules:
+    protocol,
+
+
+if PROTO["full"]["enabled"]:
+    ALL_TARGETS.extend(PROTOCOL_FULL)
+
+
 rule all:
     input:
         ALL_TARGETS,

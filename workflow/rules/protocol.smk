@@ -192,17 +192,9 @@ localrules:
 PROTOCOL_FULL = ["results/protocol/full/estimator_distribution.csv", "results/protocol/full/estimator_summary.csv"]
 PROTOCOL_FULL += expand("results/figures/estimator_distribution_full.{ext}", ext=["pdf", "png", "csv"])
 
-
-rule protocol:
-    input:
-        PROTOCOL_FULL,
-
-
-localrules:
-    protocol,
+# The target `protocol` (all of §2-§4) is defined in the Snakefile, after every stage has added to
+# PROTOCOL_FULL.
 
 
 ALL_TARGETS.extend(["results/tables/estimator_distribution.csv", "results/tables/estimator_summary.csv"])
 ALL_TARGETS.extend(expand("results/figures/estimator_distribution.{ext}", ext=["pdf", "png", "csv"]))
-if PROTO["full"]["enabled"]:
-    ALL_TARGETS.extend(PROTOCOL_FULL)
