@@ -10,3 +10,5 @@
 # bias (the readout resonators' filter functions), something one device file per chip cannot express.
 model: calibrated
 bias_points: [1]
+protocol:
+  full: {models: [calibrated]}   # the run's device is the posterior mean itself

@@ -138,6 +138,7 @@ protocol:                       # the paper's RB protocol repeated with fresh se
     repeats: 200
     pauli_sets: [experiment]    # [experiment, corrected]: twice the time
     shots: [200, 1000, 5000]
+    models: [supplement, calibrated]   # calibrated: the inference's posterior mean, its gates recalibrated
 
 qpt:                            # process tomography of idling Q_b, Figs. 4 and S5 (config/README.md, "QPT")
   gate_times_ns: [16, 20, 24]   # t_g of the Q_a RB pulses during the idle (each in rb.gate_times_ns)

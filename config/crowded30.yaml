@@ -50,3 +50,4 @@ inference:
 
 protocol:                     # the repeated RB protocol: this chip's Wah-Wah pulses are the optimised ones
   cases: [qb_alternating_drag, qb_alternating_wahwah_optimised, qb_standard, qa_standard]
+  full: {models: [supplement]}  # no inference stage here, so no posterior mean to repeat it under

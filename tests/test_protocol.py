@@ -112,6 +112,9 @@ def test_scorecard_rows_get_the_sampling_percentile():
     ({"protocol": {"full": {"repeats": 0}}}, "protocol.full.repeats", "must be >= 2"),
     ({"rb": {"wahwah_parameters": ["paper"]}, "protocol": {"cases": ["qb_alternating_wahwah_optimised"]}},
      "protocol.cases[0]", "rb.wahwah_parameters"),
+    ({"protocol": {"full": {"models": ["calibrated"]}}}, "protocol.full.models", "lacks the run's own model"),
+    ({"protocol": {"full": {"models": ["supplement", "posterior"]}}}, "protocol.full.models[1]", "allowed values"),
+    ({"protocol": {"cases": ["qb_alternating_wahwah_optimised"]}}, "protocol.cases[0]", "no posterior-mean gate set"),
 ])
 def test_bad_protocol_settings_stop_the_run(tmp_path, change, key, message):
     with pytest.raises(ConfigError) as err:
@@ -119,3 +122,15 @@ def test_bad_protocol_settings_stop_the_run(tmp_path, change, key, message):
     text = str(err.value)
     assert "user.yaml" in text and key in text and message in text
     assert "\n" not in text
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"inference": {"enabled": False}}, "needs the inference stage (inference.enabled: true)"),
+    ({"rb": {"drag_parameters": "paper"}}, "needs rb.drag_parameters: calibrated"),
+])
+def test_the_posterior_mean_study_needs_what_it_recalibrates(tmp_path, change, message):
+    """config.yaml lists the calibrated model; a user file that takes away what it needs is named by the key."""
+    with pytest.raises(ConfigError) as err:
+        run_with(tmp_path, change)
+    text = str(err.value)
+    assert "config.yaml: key 'protocol.full.models'" in text and message in text and "allowed: [supplement]" in text

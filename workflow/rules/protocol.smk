@@ -89,9 +89,18 @@ PROTO_VARIANTS = {"run": {"repeats": PROTO["repeats"], "pauli_sets": PROTO["paul
 PROTO_TG = f"{RB_MAIN_TG:g}"
 
 
+# The full study also runs under the inference stage's posterior mean (protocol.full.models: calibrated,
+# beside the supplement's model; the run's own model is always the rule protocol_repeat).
+PROTO_POSTERIOR = RUN["model"] == "supplement" and "calibrated" in PROTO["full"]["models"]
+
+
 def protocol_jobs(variant):
     v = PROTO_VARIANTS[variant]
-    return expand(f"results/protocol/{variant}/{{case}}_{{pauli}}.csv", case=PROTO["cases"], pauli=v["pauli_sets"])
+    jobs = expand(f"results/protocol/{variant}/{{case}}_{{pauli}}.csv", case=PROTO["cases"], pauli=v["pauli_sets"])
+    if variant == "full" and PROTO_POSTERIOR:
+        jobs += expand(f"results/protocol/{variant}/calibrated/{{case}}_{{pauli}}.csv", case=PROTO["cases"],
+                       pauli=v["pauli_sets"])
+    return jobs
 
 
 rule protocol_repeat:
@@ -106,6 +115,7 @@ rule protocol_repeat:
     wildcard_constraints:
         variant="run|full",
         case="|".join(PROTO["cases"]),
+        pauli="experiment|corrected",
     params:
         device=RUN["device"],
         overrides=RUN["device_overrides"],
@@ -116,6 +126,9 @@ rule protocol_repeat:
         tg=RB_MAIN_TG,
         repeats=lambda wc: PROTO_VARIANTS[wc.variant]["repeats"],
         shots=lambda wc: PROTO_VARIANTS[wc.variant]["shots"],
+        posterior_mean=False,
+        device_model=RUN["model"],
+        cfg={},
     threads: 1
     resources:
         mem_mb=4000,
@@ -126,6 +139,34 @@ rule protocol_repeat:
         "results/benchmarks/protocol_{variant}_{case}_{pauli}.tsv"
     script:
         "../scripts/protocol_repeat.py"
+
+
+if PROTO_POSTERIOR:
+
+    use rule protocol_repeat as protocol_repeat_calibrated with:
+        input:
+            posterior="results/inference/posterior.json",
+            correlation=NOISE_FIT,
+            code=src("experiments/protocol", "analysis/protocol", "experiments/predictive", "analysis/leakage_rates"),
+        output:
+            "results/protocol/{variant}/calibrated/{case}_{pauli}.csv",
+        params:
+            device=SUPPLEMENT_DEVICE["device"],
+            overrides=SUPPLEMENT_DEVICE["device_overrides"],
+            numerics=RUN["numerics"],
+            settings=DEC,
+            rb=RB,
+            protocol={k: v for k, v in PROTO.items() if k != "full"},
+            tg=RB_MAIN_TG,
+            repeats=lambda wc: PROTO_VARIANTS[wc.variant]["repeats"],
+            shots=lambda wc: PROTO_VARIANTS[wc.variant]["shots"],
+            posterior_mean=True,
+            device_model="calibrated",
+            cfg={k: RUN[k] for k in ("pulses", "numerics", "calibration", "rb")},
+        log:
+            "results/logs/protocol/{variant}_calibrated_{case}_{pauli}.log",
+        benchmark:
+            "results/benchmarks/protocol_{variant}_calibrated_{case}_{pauli}.tsv"
 
 
 rule protocol_tables_run:

@@ -8,12 +8,9 @@ import pandas as pd
 from common import logger, resolved_noise
 from wahwah.analysis.predictions import eps_rows, held_out_models, held_out_values, members, partition, qpt_rows
 from wahwah.config.devicefile import load_device_file
-from wahwah.experiments.predictive import gate_set, reduced_settings, simulate_member
+from wahwah.experiments.predictive import gate_set, member_system, reduced_settings, simulate_member
 from wahwah.experiments.rb_sequences import from_arrays
 from wahwah.io import read_arrays, write_table
-from wahwah.physics.device import resolve
-from wahwah.physics.engine import system_from_settings
-from wahwah.physics.parameters import with_parameters
 
 log = logger(snakemake)
 p = snakemake.params
@@ -29,8 +26,7 @@ rows, memo, twins, settings_of = [], {}, {}, {}  # gate-set rows shared by membe
 mine = partition(members(post, pred), p.chunks)[chunk]  # full members first
 start = time.perf_counter()
 for k, m in enumerate(mine, 1):
-    device = resolve(with_parameters(raw, m["theta"]), cfg["rb"]["bias_point"])
-    system = system_from_settings(device, cfg["numerics"], settings)
+    device, system = member_system(raw, m["theta"], cfg, settings)
     if m["full"] not in settings_of:  # the same experiments for every member of a count
         settings_of[m["full"]] = reduced_settings(cfg, sequences, m["full"])
     reduced = settings_of[m["full"]]

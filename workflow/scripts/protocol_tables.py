@@ -8,10 +8,10 @@ from wahwah.io import write_table
 
 log = logger(snakemake)
 dist = pd.concat([pd.read_csv(f) for f in snakemake.input.repeats], ignore_index=True)
-summary = summarise(dist, ["case", "pauli_set", "shots", "target", "mode", "target_envelope", "target_parameters",
-                           "other_envelope", "other_parameters", "tg_ns", "ts_ns"])
+summary = summarise(dist, ["device_model", "case", "pauli_set", "shots", "target", "mode", "target_envelope",
+                           "target_parameters", "other_envelope", "other_parameters", "tg_ns", "ts_ns"])
 meta = {"protocol": snakemake.params.protocol, "repeats": snakemake.params.repeats}
 write_table(snakemake.output.distribution, dist, meta)
 write_table(snakemake.output.summary, summary, meta)
-log.info("\n%s", summary[["case", "pauli_set", "shots", "model", "eps_median", "eps_q025", "eps_q975", "eps_exact",
-                          "paper_eps", "sampling_percentile", "coverage"]].to_string())
+log.info("\n%s", summary[["device_model", "case", "pauli_set", "shots", "model", "eps_median", "eps_q025",
+                          "eps_q975", "eps_exact", "paper_eps", "sampling_percentile", "coverage"]].to_string())

@@ -462,14 +462,35 @@ EXACT_COLUMNS = ["L1", "L2", "subspace_error", "A_predicted", "eps_exact", "alph
                  "lambda_dep", "lambda_dep_phase_rad", "lambda_leak", "F_pro", "twirl_residual", "n_max"]
 
 
+def exact_case(channels: Channels, case, target: str, tg_ns: float, tb_ns: float, pauli_set: str,
+               rb: dict) -> tuple[dict, list[dict]]:
+    """Exact quantities (key columns of rb_eps.csv, then ``EXACT_COLUMNS`` and the fits of the exact decay)
+    and the exact decay (one row per N) of one case, target and t_b [ns]; ``channels`` of that target.
+
+    The paper's and the stage's models are fitted to the exact decay at the stage's data points
+    (unweighted: the infinite-sample mean has no noise), ``<model>`` -> eps, A in ``fits_of_exact``.
+    """
+    gap = tb_ns if len(case.carriers) == 1 else (tb_ns - tg_ns) / 2
+    n_max = n_max_for(1e3 * rb["span_us"], tg_ns, tb_ns)
+    out, decay = case_quantities(CaseModel(channels, case.carriers, pauli_set, tg_ns, gap), n_max)
+    key = {**case.rows_for(target), "pauli_set": pauli_set, "tg_ns": tg_ns, "tb_ns": tb_ns,
+           "ts_ns": 2 * (tg_ns + tb_ns)}
+    points = data_points(n_max, rb["data_points"])
+    fits = {}
+    for name in MODELS:
+        fit = fit_decay(points, decay["fidelity"][points], name)
+        fits.update({f"eps_of_exact_{name}": fit["eps"], f"A_of_exact_{name}": fit["A"]})
+    row = {**key, **{k: out[k] for k in EXACT_COLUMNS if k != "n_max"}, "n_max": n_max, **fits}
+    decays = [{**key, "n_pi2": int(n), "fidelity_exact": float(f), "P2_exact": float(p)}
+              for n, f, p in zip(decay["n_pi2"], decay["fidelity"], decay["P2"])]
+    return row, decays
+
+
 def exact_cases(system: OpenSystem, pulses: dict, table, cases, tg_ns: float, pauli_set: str, rb: dict,
                 log=None) -> tuple[list[dict], list[dict]]:
-    """Exact quantities (one row per case, target and t_b; key columns of rb_eps.csv) and exact decays
-    (one row per N) of every RB case of one t_g and Pauli set, as the RB stage runs them.
+    """:func:`exact_case` of every RB case, target and t_b of one t_g and Pauli set, as the RB stage runs them.
 
     ``pulses``: ``experiments.rb.pulse_pairs`` of the gate-set ``table``; ``rb``: the config's rb section.
-    The paper's and the stage's models are fitted to each exact decay at the stage's data points
-    (unweighted: the infinite-sample mean has no noise), ``<model>`` -> eps, A in ``fits_of_exact``.
     """
     rows, decays = [], []
     for case in cases:
@@ -478,24 +499,12 @@ def exact_cases(system: OpenSystem, pulses: dict, table, cases, tg_ns: float, pa
         for target in case.carriers:
             channels = Channels(system, target, pairs, comp)
             for tb in buffers(case.mode, tg_ns, rb):
-                tb = float(tb)
-                gap = tb if len(case.carriers) == 1 else (tb - tg_ns) / 2
-                n_max = n_max_for(1e3 * rb["span_us"], tg_ns, tb)
-                model = CaseModel(channels, case.carriers, pauli_set, tg_ns, gap)
-                out, decay = case_quantities(model, n_max)
-                key = {**case.rows_for(target), "pauli_set": pauli_set, "tg_ns": tg_ns, "tb_ns": tb,
-                       "ts_ns": 2 * (tg_ns + tb)}
-                points = data_points(n_max, rb["data_points"])
-                fits = {}
-                for name in MODELS:
-                    fit = fit_decay(points, decay["fidelity"][points], name)
-                    fits.update({f"eps_of_exact_{name}": fit["eps"], f"A_of_exact_{name}": fit["A"]})
-                rows.append({**key, **{k: out[k] for k in EXACT_COLUMNS if k != "n_max"}, "n_max": n_max, **fits})
-                decays += [{**key, "n_pi2": int(n), "fidelity_exact": float(f), "P2_exact": float(p)}
-                           for n, f, p in zip(decay["n_pi2"], decay["fidelity"], decay["P2"])]
+                row, decay = exact_case(channels, case, target, tg_ns, float(tb), pauli_set, rb)
+                rows.append(row)
+                decays += decay
                 if log:
-                    log(f"{case.mode} {case.drives} target {target} t_b = {tb:g} ns: L1 = {out['L1']:.3g}, "
-                        f"L2 = {out['L2']:.3g}, eps_exact = {out['eps_exact']:.4g}, A = {out['A_predicted']:.3f}")
+                    log(f"{case.mode} {case.drives} target {target} t_b = {float(tb):g} ns: L1 = {row['L1']:.3g}, "
+                        f"L2 = {row['L2']:.3g}, eps_exact = {row['eps_exact']:.4g}, A = {row['A_predicted']:.3f}")
     return rows, decays
 
 

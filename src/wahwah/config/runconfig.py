@@ -120,6 +120,29 @@ def check_rb(cfg: dict, table: dict, fail) -> None:
         if params and params not in rb["wahwah_parameters"]:
             fail(["protocol", "cases", i], f"{case} needs '{params}' in rb.wahwah_parameters "
                  f"{rb['wahwah_parameters']}; allowed: a case whose pulses the RB stage calibrates")
+    check_protocol_models(cfg, fail)
+
+
+# The pulses the posterior-mean gate set calibrates (experiments.predictive.PULSES): DRAG, Table S3's Wah-Wah.
+CALIBRATED_PROTOCOL_CASES = ("qb_alternating_drag", "qb_alternating_wahwah_paper", "qb_standard", "qa_standard")
+
+
+def check_protocol_models(cfg: dict, fail) -> None:
+    """The full protocol study's device models: the run's own, and the posterior mean only beside the supplement's."""
+    models = cfg["protocol"]["full"]["models"]
+    key = ["protocol", "full", "models"]
+    if cfg["model"] not in models:
+        fail(key, f"{models} lacks the run's own model '{cfg['model']}' (key model); allowed: lists containing it")
+    if cfg["model"] == "supplement" and "calibrated" in models:
+        if not cfg["inference"]["enabled"]:
+            fail(key, "'calibrated' needs the inference stage (inference.enabled: true); allowed: [supplement]")
+        if cfg["rb"]["drag_parameters"] != "calibrated":
+            fail(key, "'calibrated' recalibrates DRAG pulses (A and beta), so it needs rb.drag_parameters: "
+                 "calibrated; allowed: [supplement]")
+        for i, case in enumerate(cfg["protocol"]["cases"]):
+            if case not in CALIBRATED_PROTOCOL_CASES:
+                fail(["protocol", "cases", i], f"{case} has no posterior-mean gate set (protocol.full.models lists "
+                     f"calibrated); allowed: {list(CALIBRATED_PROTOCOL_CASES)}")
 
 
 def check_qpt(cfg: dict, fail) -> None:

@@ -32,9 +32,10 @@ from wahwah.experiments.observables import induced_phase_rad
 from wahwah.experiments.qpt import qa_train, simulate_qpt
 from wahwah.experiments.rb import KEY_COLUMNS, Case, compensation, decay_rows, pulse_pairs, run_case
 from wahwah.experiments.rb_sequences import Sequences, draw_sequences, n_max_for, seed_for
-from wahwah.physics.device import Device
-from wahwah.physics.engine import OpenSystem
+from wahwah.physics.device import Device, resolve
+from wahwah.physics.engine import OpenSystem, system_from_settings
 from wahwah.physics.model import DrivenTransmon, driven_transmon
+from wahwah.physics.parameters import with_parameters
 from wahwah.physics.propagate import pulse_propagator
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS
 
@@ -42,6 +43,13 @@ OTHER = {"qa": "qb", "qb": "qa"}
 # (carrier, envelope, parameters) of the pulses the held-out numbers use
 PULSES = (("qa", "drag", "calibrated"), ("qb", "drag", "calibrated"), ("qa", "wahwah", "paper"))
 QA_DRAG, QB_DRAG, QA_WAHWAH = PULSES
+
+
+def member_system(raw: dict, theta: dict[str, float], cfg: dict, settings: dict) -> tuple[Device, OpenSystem]:
+    """(device, open system) at the RB bias point of the device mapping ``raw`` with the parameters ``theta``
+    written in; ``cfg``: the run's ``rb`` and ``numerics`` sections; ``settings``: resolved decoherence."""
+    device = resolve(with_parameters(raw, theta), cfg["rb"]["bias_point"])
+    return device, system_from_settings(device, cfg["numerics"], settings)
 
 
 def gate_set(device: Device, cfg: dict, tg_ns: float, memo: dict | None = None) -> pd.DataFrame:

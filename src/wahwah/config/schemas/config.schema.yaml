@@ -238,6 +238,16 @@ properties:
             uniqueItems: true
             items: {type: integer, minimum: 1}
             default: [200, 1000, 5000]
+          models:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [supplement, calibrated]}
+            default: [supplement]
+            description: >-
+              device models the full study repeats under: supplement (the paper's model), calibrated (the
+              inference stage's posterior mean, its gates recalibrated; needs inference.enabled). The run's
+              own model (key `model`) must be listed
   qpt:
     type: object
     additionalProperties: false
