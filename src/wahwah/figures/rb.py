@@ -1,9 +1,10 @@
 """Figures of the RB stage: ``fig3`` (t_g = 16 ns), ``figS4`` (20 and 24 ns) and ``rb_decays``.
 
 EPS against t_s with 95 % bootstrap intervals (the fit model each point's ``selected``
-says), the linear fits over the first points of standard RB, and the fidelity decays with
-the paper's two fits and the amplitude-free fit. Filled markers: the Pauli set the
-experiment used; open markers: the corrected set.
+says; a ring marks a leakage-form point in a series that switches form), the linear fits
+over the first points of standard RB with their t_s = 0 intercepts, and the fidelity
+decays with the converged fits. Filled markers: the Pauli set the experiment used; open
+markers: the corrected set.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from wahwah.analysis.rb_tables import select_case
+from wahwah.figures.style import fill_key, panel_letter, typeset
 
 NAMES = {"qa": r"$Q_a$", "qb": r"$Q_b$"}
 ENVELOPES = {"drag": "DRAG", "wahwah": "Wah-Wah"}
@@ -47,7 +49,19 @@ def series_frame(eps: pd.DataFrame, tg_ns: float) -> pd.DataFrame:
     return pd.concat(rows, ignore_index=True)
 
 
+PAULI_LABELS = {"experiment": "filled: the experiment's Pauli set", "corrected": "open: the corrected Pauli set"}
+LEAKAGE_RING = {"ls": "none", "marker": "o", "ms": 8, "mfc": "none", "mec": "k", "mew": 0.6}
+
+
+def intercept_text(intercept: float, low: float, high: float) -> str:
+    """The paper's form of the t_s = 0 intercept: "(-6 ± 9)×10⁻⁴" (half the 95 % interval as ±)."""
+    return f"$({1e4 * intercept:.0f} \\pm {1e4 * (high - low) / 2:.0f})\\times 10^{{-4}}$"
+
+
 def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_ns: float, sets: list[str]):
+    """EPS (linear axis, as the paper's Figs. 3 and S4) against t_s; the linear fit of standard RB drawn from
+    t_s = 0, its intercept marked there with its 95 % interval and quoted as the paper quotes it."""
+    quotes = []
     for spec, label, color, marker in SERIES[target]:
         for k, pauli in enumerate(sets):
             sel = _select(eps[eps.selected & np.isclose(eps.tg_ns, tg_ns) & (eps.pauli_set == pauli)], target, spec)
@@ -57,6 +71,9 @@ def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_n
             ax.errorbar(sel.ts_ns + 0.8 * k, 100 * sel.eps, yerr=100 * err, ls="none", marker=marker, ms=3.5,
                         color=color, mfc=color if k == 0 else "white", capsize=1.5, lw=0.8,
                         label=label if k == 0 else None)
+            leak = sel[sel.model.str.startswith("leakage")]
+            if len(leak) and len(leak) < len(sel):  # the series switches fit model: ring the leakage-form points
+                ax.plot(leak.ts_ns + 0.8 * k, 100 * leak.eps, **LEAKAGE_RING)
             if spec[0] == "standard" and k == 0:
                 fit = _select(extrapolation[np.isclose(extrapolation.tg_ns, tg_ns)
                                             & (extrapolation.pauli_set == pauli)], target, spec)
@@ -64,25 +81,47 @@ def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_n
                     r = fit.iloc[0]
                     t = np.linspace(0, sel.ts_ns.max(), 50)
                     ax.plot(t, 100 * (r.intercept + r.slope_per_ns * t), color=color, lw=0.8, ls="--")
-    ax.set_xlim(left=0)
-    ax.set_ylim(bottom=0)
+                    ax.errorbar([0], [100 * r.intercept], yerr=[[100 * (r.intercept - r.intercept_ci_low)],
+                                                                [100 * (r.intercept_ci_high - r.intercept)]],
+                                marker="*", ms=7, color=color, capsize=2, lw=0.8, clip_on=False, zorder=5)
+                    quotes.append((label, intercept_text(r.intercept, r.intercept_ci_low, r.intercept_ci_high), color))
+    for n, (label, text, color) in enumerate(quotes):  # the paper's quote of the intercepts, top left
+        ax.text(0.03, 0.97 - 0.075 * n, f"{label}: {text}", transform=ax.transAxes, ha="left", va="top",
+                fontsize=6.5, color=color)
+    if quotes:
+        ax.text(0.03, 1.0, "extrapolated to $t_s = 0$:", transform=ax.transAxes, ha="left", va="bottom", fontsize=6.5)
+    ax.axhline(0, color="0.6", lw=0.5)
     ax.set_xlabel(r"step time $t_s$ (ns)")
     ax.set_ylabel(f"{NAMES[target]} error per step (%)")
-    low, high = ax.get_ylim()
-    if target == "qb" and high > 5:  # DRAG's leakage: a log axis keeps the baselines readable
-        ax.set_yscale("log")
-        ax.set_ylim(0.1, high)
-    ax.legend(frameon=False, fontsize=6)
 
 
 def plot_eps(eps: pd.DataFrame, extrapolation: pd.DataFrame, gate_times: list[float], sets: list[str]):
-    """One column per gate time: Q_b (top) and Q_a (bottom) EPS against t_s."""
-    fig, axes = plt.subplots(2, len(gate_times), figsize=(4.2 * len(gate_times), 6.0), squeeze=False)
+    """One column per gate time: Q_b (top) and Q_a (bottom) EPS against t_s, the paper's panel letters.
+
+    Fig. 3 (one gate time): (b) Q_b, (c) Q_a, the schematic (a) omitted; Fig. S4: (a, b) Q_b and (c, d) Q_a.
+    Legends right of the last column: the series of each row, the Pauli sets' fills, the fit keys.
+    """
+    fig, axes = plt.subplots(2, len(gate_times), figsize=(3.6 * len(gate_times) + 2.6, 6.0), squeeze=False,
+                             sharex=True)
     for j, tg in enumerate(gate_times):
         for i, target in enumerate(("qb", "qa")):
-            _panel(axes[i, j], eps, extrapolation, target, tg, sets)
-            axes[i, j].set_title(f"({'bc'[i] if len(gate_times) == 1 else 'abcd'[2 * i + j]}) {NAMES[target]}, "
-                                 f"$t_g$ = {tg:g} ns", fontsize=8, loc="left")
+            ax = axes[i, j]
+            _panel(ax, eps, extrapolation, target, tg, sets)
+            panel_letter(ax, "bc"[i] if len(gate_times) == 1 else "abcd"[2 * i + j])
+            ax.set_title(f"{NAMES[target]}, $t_g$ = {tg:g} ns", fontsize=8, loc="right")
+            if i == 0:
+                ax.set_xlabel("")
+    ts_max = eps[eps.tg_ns.isin(gate_times)].ts_ns.max()
+    axes[0, 0].set_xlim(-4, 1.04 * ts_max)
+    keys = [*fill_key(*(PAULI_LABELS.get(s, s) for s in sets[:2])),
+            plt.Line2D([], [], color="0.3", ls="--", lw=0.8, label="linear fit of standard RB, first points"),
+            plt.Line2D([], [], color="0.3", ls="none", marker="*", ms=7, label="its $t_s = 0$ intercept (95 %)"),
+            plt.Line2D([], [], label="fitted by the leakage form\n(other points: paper's form)", **LEAKAGE_RING)]
+    for i in range(2):
+        handles, labels = axes[i, -1].get_legend_handles_labels()
+        extra = keys if i == 0 else []
+        axes[i, -1].legend(handles + extra, labels + [h.get_label() for h in extra], frameon=False, fontsize=6.5,
+                           loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     return fig
 
