@@ -11,6 +11,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from wahwah.figures.style import fill_key, panel_letter, typeset
+
 STYLE = {("true_idle", "none"): ("true idling", "#1f77b4", "o"),
          ("drag_rb", None): ("$Q_a$ DRAG RB", "#d62728", "v"),
          ("wahwah_rb", "paper"): ("$Q_a$ Wah-Wah RB (Table S3)", "#2ca02c", "s"),
@@ -21,34 +23,52 @@ def _style(scenario: str, parameters: str):
     return STYLE.get((scenario, parameters)) or STYLE[(scenario, None)]
 
 
+QUANTITY_LABELS = {"F_gate": r"$F_\mathrm{gate}$", "F1": "$F_1$", "F2": "$F_2$"}
+
+
 def plot_fidelities(table: pd.DataFrame, quantities: list[str]):
-    """One column per t_g, one row per quantity, against t_i (us)."""
+    """One column per t_g, one row per quantity, against t_i (us); the paper's panel letters.
+
+    Fig. 4: (b)-(d) the three t_g (the pulse-sequence schematic (a) omitted); Fig. S5: (a)-(c) F1 and
+    (d)-(f) F2. Only F_gate has bootstrap intervals in the table. Grey lines at 0 and 1: the physical
+    range, which the unconstrained least-squares estimate may leave (SPAM at t_i = 0, noise at long t_i).
+    """
     tgs = sorted(table.tg_ns.unique())
-    fig, axes = plt.subplots(len(quantities), len(tgs), figsize=(3.6 * len(tgs), 3.0 * len(quantities)),
+    fig, axes = plt.subplots(len(quantities), len(tgs), figsize=(3.3 * len(tgs) + 2.4, 2.9 * len(quantities)),
                              squeeze=False, sharex=True)
+    letters = "bcd" if quantities == ["F_gate"] else "abcdefghi"
     for j, tg in enumerate(tgs):
         at = table[np.isclose(table.tg_ns, tg)]
         for i, q in enumerate(quantities):
             ax = axes[i, j]
             model = at[(at.scenario == "true_idle") & (at.estimator == "exact")].sort_values("t_idle_ns")
-            ax.plot(model.t_idle_ns / 1e3, model[f"{q}_model"], color="0.5", lw=1.2, label="model (true idling)")
+            ax.plot(model.t_idle_ns / 1e3, model[f"{q}_model"], color="0.5", lw=1.2,
+                    label="supplement's model (true idling)")
             for (scenario, params), grp in at.groupby(["scenario", "parameters"], sort=False):
                 label, color, marker = _style(scenario, params)
                 ex = grp[grp.estimator == "exact"].sort_values("t_idle_ns")
                 ax.plot(ex.t_idle_ns / 1e3, ex[q], color=color, lw=0.8)
                 ls = grp[grp.estimator == "lsq"].sort_values("t_idle_ns")
                 yerr = None
-                if q == "F_gate":
-                    yerr = np.vstack([ls[q] - ls.F_gate_ci_low, ls.F_gate_ci_high - ls[q]]).clip(min=0)
+                if f"{q}_ci_low" in ls:
+                    yerr = np.vstack([ls[q] - ls[f"{q}_ci_low"], ls[f"{q}_ci_high"] - ls[q]]).clip(min=0)
                 ax.errorbar(ls.t_idle_ns / 1e3, ls[q], yerr=yerr, ls="none", marker=marker, ms=3.5, color=color,
                             capsize=1.5, lw=0.7, label=label)
                 cp = grp[grp.estimator == "cptp"].sort_values("t_idle_ns")
                 ax.plot(cp.t_idle_ns / 1e3, cp[q], ls="none", marker=marker, ms=5, mfc="none", color=color, mew=0.6)
-            ax.set_ylabel({"F_gate": r"$F_\mathrm{gate}$", "F1": "$F_1$", "F2": "$F_2$"}[q])
-            ax.set_title(f"$t_g$ = {tg:g} ns", fontsize=8, loc="left")
+            for bound in (0.0, 1.0):
+                ax.axhline(bound, color="0.75", lw=0.6, ls=":", zorder=0)
+            ax.set_ylabel(QUANTITY_LABELS[q])
+            panel_letter(ax, letters[i * len(tgs) + j])
+            ax.set_title(f"$t_g$ = {tg:g} ns", fontsize=8, loc="right")
             if i == len(quantities) - 1:
                 ax.set_xlabel(r"idle time $t_i$ ($\mu$s)")
-    axes[0, 0].legend(frameon=False, fontsize=6)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    keys = [*fill_key("filled: least squares (the paper's estimator)", "open: CPTP fit"),
+            plt.Line2D([], [], color="0.3", lw=0.8, label="lines: exact process (no readout)"),
+            plt.Line2D([], [], color="0.75", lw=0.6, ls=":", label="physical range [0, 1]")]
+    axes[0, -1].legend(handles + keys, labels + [k.get_label() for k in keys], frameon=False, fontsize=6.5,
+                       loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     return fig
 
