@@ -5,16 +5,22 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from wahwah.figures.style import COLORS, ENVELOPE_STYLE
+from wahwah.figures.style import COLORS, ENVELOPE_STYLE, panel_letter
 
 PANELS = [("qa", None, r"$Q_a$, DRAG (dashed) and Wah-Wah (solid)"),
           ("qb", "drag", r"$Q_b$ under $Q_a$ DRAG"), ("qb", "wahwah", r"$Q_b$ under $Q_a$ Wah-Wah")]
 
 
+# the paper's panel letters: Fig. 2 (b)-(d) (schematic (a) omitted); Fig. S2 (a), (b) show Q_b only
+LETTERS = {"pi": "bcd", "pi/2": [None, "a", "b"]}
+
+
 def plot(data: pd.DataFrame, theta: str, phase_step_deg: float):
-    """Three panels as in the paper's Fig. 2 (b)-(d); returns the figure."""
+    """Three panels as in the paper's Fig. 2 (b)-(d) (Fig. S2: Q_a, then (a) and (b)); returns the figure."""
     fig, axes = plt.subplots(3, 1, figsize=(4.8, 6.6), sharex=True)
-    for ax, (qubit, envelope, title) in zip(axes, PANELS):
+    for ax, (qubit, envelope, title), letter in zip(axes, PANELS, LETTERS.get(theta, [None] * 3)):
+        if letter:
+            panel_letter(ax, letter)
         sel = data[data.qubit == qubit]
         for env in ([envelope] if envelope else ["drag", "wahwah"]):
             for level, trace in sel[sel.envelope == env].groupby("level"):
