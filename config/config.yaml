@@ -139,6 +139,12 @@ protocol:                       # the paper's RB protocol repeated with fresh se
     pauli_sets: [experiment]    # [experiment, corrected]: twice the time
     shots: [200, 1000, 5000]
     models: [supplement, calibrated]   # calibrated: the inference's posterior mean, its gates recalibrated
+  anatomy:                      # issue 19 section 3, target `protocol`: Q_b's alternating-DRAG error split into parts
+    phases: 72                  # relative phases of Fig. 2's train (per-pulse leakage averaged over them)
+    phase_search: {span_deg: 30.0, points: 5, closed_evaluations: 30, open_evaluations: 8}   # best constant virtual Z
+    first_points: 10            # a sequence's score: its mean fidelity over its first 10 data points
+    extremes: 5                 # worst and best sequences compared
+    crossed: {qa_sequences: 8, qb_sequences: 8}   # every Q_a sequence with every Q_b one: shares of the spread
 
 qpt:                            # process tomography of idling Q_b, Figs. 4 and S5 (config/README.md, "QPT")
   gate_times_ns: [16, 20, 24]   # t_g of the Q_a RB pulses during the idle (each in rb.gate_times_ns)

@@ -28,6 +28,12 @@ protocol:                       # two repeats, every rule of the target protocol
   shots: [100]
   bootstrap_resamples: 10
   full: {enabled: true, repeats: 2, pauli_sets: [experiment], shots: [100, 400]}
+  anatomy:                      # the anatomy of the alternating-DRAG error: coarse phase grid, short searches
+    phases: 12
+    phase_search: {points: 3, closed_evaluations: 6, open_evaluations: 2}
+    first_points: 4
+    extremes: 2
+    crossed: {qa_sequences: 3, qb_sequences: 3}
 qpt:                            # reduced tomography: 4 sequences, 3 idle times
   gate_times_ns: [16]
   t_idle_us: [0.0, 0.2, 0.4]

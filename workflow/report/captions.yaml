@@ -319,6 +319,32 @@ figures:
       (red) prior width from the supplement's value; RB and QPT numbers at reduced counts
       ({inf_rb_sequences} RB sequences, common to every member).
 
+  alt_drag_anatomy:
+    shows: the parts of Q_b's error per step in alternating RB with Q_a DRAG pulses
+    caption: >-
+      Anatomy of Q_b's alternating-RB error with Q_a DRAG pulses (t_g = {rb_main_tg} ns, shortest t_s, the
+      first Pauli set), every number from the RB stage's own superoperators. (a) Leaked Q_b population per
+      pulse in Fig. 2's train of Q_a pulses with phases φ, 2φ, ... against φ (Q_b's qubit states averaged),
+      the paper's phases marked, the averages over φ dashed; (b) one Q_a pulse of each kind: leakage
+      averaged over Q_b's states and the return from the |2⟩ level. (c) The exact EPS under each virtual-Z
+      compensation of the Q_a pulses on Q_b (angles for π and π/2), (d) the exact EPS split by removing
+      decoherence, then the induced phase, then the coupling to Q_b's leakage transition; (e) the fidelity
+      of every RB sequence, their mean and the exact expected decay; (f) each sequence's score against its
+      leaked population, and the shares of the score's variance that the Q_a sequence, the Q_b sequence and
+      their pairing carry in a crossed design. The numbers are in alt_drag_anatomy.csv.
+
+  qpt_distribution:
+    shows: the paper's QPT comparison over repeated virtual experiments
+    caption: >-
+      The QPT protocol of Fig. 4 run again with fresh seeds (qpt.distribution.repeats repeats at t_g =
+      16 ns): in every repeat new Q_a RB sequences ({qpt_sequences} per scenario) and new shot noise
+      ({qpt_shots} shots per setting and sequence), the paper's least-squares inversion. (a) F_gate of Q_b
+      under Q_a DRAG and Wah-Wah RB minus true idling against t_i: median over repeats (markers), central
+      95 % of repeats (band), the exact model (dashed: the exact process over every repeat's sequences), the
+      protocol's resolution (grey: two independent true-idling measurements). (b) The difference averaged
+      over the idle grid, one histogram per scenario, with the percentile at which the paper's
+      "indistinguishable" (zero, black line) falls.
+
 tables:  # name -> what the table holds (a few words)
   scorecard: "every number the paper quotes beside the simulated one"
   gates: "calibrated A_θ, β, gate error and leakage of every gate"
@@ -346,3 +372,4 @@ tables:  # name -> what the table holds (a few words)
   chip_simultaneous_gates: "simultaneous π and π/2 gates: errors and leakage alone and at once, over the relative phase"
   chip_simultaneous_rb: "EPS of standard, alternating and simultaneous RB of the pair"
   chip_simultaneous_rb_decays: "mean decays of the chip's RB protocols"
+  alt_drag_anatomy: "the alternating-DRAG error of Q_b split into its parts, one row per number"

@@ -248,6 +248,59 @@ properties:
               device models the full study repeats under: supplement (the paper's model), calibrated (the
               inference stage's posterior mean, its gates recalibrated; needs inference.enabled). The run's
               own model (key `model`) must be listed
+      anatomy:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          the anatomy of Q_b's error per step in alternating RB with Q_a DRAG pulses (issue 19, section 3; target
+          `protocol`), at rb's main t_g, shortest alternating t_b and first Pauli set
+          (docs/modelling/alt_drag_anatomy.md)
+        properties:
+          phases:
+            type: integer
+            minimum: 4
+            default: 72
+            description: >-
+              relative phases phi on [0, 2 pi) of Fig. 2's train (n pulses of phases phi, 2 phi, ...): the per-pulse
+              leakage is averaged over them (exact once the grid is finer than twice the train's harmonic order)
+          phase_search:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: >-
+              the best constant virtual Z pair (alpha_pi, alpha_pi/2) of the Q_a pulses on Q_b, minimising the exact
+              EPS: a points x points grid of +-span_deg around the exact closed-system phases on the noiseless
+              model, Nelder-Mead on it, then Nelder-Mead on the full model
+            properties:
+              span_deg: {type: number, exclusiveMinimum: 0, maximum: 180, default: 30.0}
+              points: {type: integer, minimum: 1, default: 5, description: grid points per phase (1 - no grid)}
+              closed_evaluations: {type: integer, minimum: 0, default: 30,
+                                   description: Nelder-Mead evaluations on the noiseless model}
+              open_evaluations: {type: integer, minimum: 0, default: 8,
+                                 description: "Nelder-Mead evaluations on the full model (each about 1 s)"}
+          first_points:
+            type: integer
+            minimum: 2
+            default: 10
+            description: >-
+              a sequence's score is its mean fidelity over its first this many data points (the paper fits the
+              first ten)
+          extremes:
+            type: integer
+            minimum: 1
+            default: 5
+            description: worst and best sequences whose features are averaged (at most half the sequences)
+          crossed:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: >-
+              the crossed design: every one of qa_sequences Q_a sequences with every one of qb_sequences Q_b
+              sequences (taken evenly over the RB stage's), for the shares of the spread each carries
+            properties:
+              qa_sequences: {type: integer, minimum: 2, default: 8}
+              qb_sequences: {type: integer, minimum: 2, default: 8}
   qpt:
     type: object
     additionalProperties: false
