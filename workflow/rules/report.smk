@@ -8,7 +8,7 @@
 # what the report holds (wahwah.report.contents); this file only declares the rules.
 # Include this file after every stage (it reads ALL_TARGETS at parse time).
 import yaml
-from wahwah.report.contents import CATEGORIES as REPORT_CATEGORIES, one_of, report_contents
+from wahwah.report.contents import CATEGORIES as REPORT_CATEGORIES, docs_link, one_of, report_contents
 from wahwah.report.html import RATIO_TOLERANCE, ZERO_TOLERANCE
 
 REPORT_DIR = Path(workflow.basedir) / "workflow" / "report"
@@ -33,6 +33,7 @@ rule report_scorecard:
         ratio_tolerance=RATIO_TOLERANCE,
         zero_tolerance=ZERO_TOLERANCE,
         configfiles=configfiles_by_precedence(),
+        docs=docs_link("scorecard"),
     log:
         "results/logs/report/scorecard.log",
     script:
@@ -51,6 +52,7 @@ rule report_figure:
     params:
         caption=lambda wc: REPORT.figure_info[wc.name]["caption"],
         data=lambda wc: REPORT.figure_info[wc.name]["data"],
+        docs=lambda wc: REPORT.figure_info[wc.name]["docs"],  # its docs page (wahwah.report.contents.docs_link)
     log:
         "results/logs/report/figures/{name}.log",
     shell:  # a shell job: a run: block would re-parse the workflow in a subprocess (seconds per job)
@@ -67,6 +69,7 @@ rule report_table:
         table=one_of(REPORT.tables),
     params:
         holds=lambda wc: REPORT.table_info[wc.table]["holds"],
+        docs=lambda wc: REPORT.table_info[wc.table]["docs"],
     log:
         "results/logs/report/tables/{table}.log",
     shell:  # a shell job: a run: block would re-parse the workflow in a subprocess (seconds per job)

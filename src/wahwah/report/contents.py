@@ -12,6 +12,7 @@ Imports nothing heavy: the workflow calls this at parse time.
 
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +24,40 @@ BEYOND_ORDER = ["coherence", "virtual_z", "idle_model", "speed_limit", "speed_li
                 "robustness", "rb_decays", "rb_budget", "rb_noise", "tuneup", "qpt_ptm", "qpt_budget", "inference",
                 "predictions", "sensitivity", "chip_map", "simultaneous_rb"]
 TABLE_FOLDERS = {"tables": "", "chip": "chip_"}  # results/<folder>/<name>.csv is report table <prefix><name>
+
+# Each figure and table links to its page of the docs (docs/, built by `sphinx-build -W -b html docs docs/_build/html`).
+# The link is DOCS_URL + page + ".html": by default the docs built in the same clone, relative to
+# results/report.html; the environment variable WAHWAH_DOCS_URL (a base URL ending in "/") points at another copy.
+DOCS_URL = "../docs/_build/html/"
+DOCS_URL_VARIABLE = "WAHWAH_DOCS_URL"
+DOCS_PAGES = {  # figure or table name (exact, else its longest listed prefix) -> docs page; tests/test_docs.py
+    "scorecard": "results", "fig1": "modelling/device", "fig2": "modelling/device", "figS2": "modelling/device",
+    "gates": "modelling/device", "figS3": "modelling/landscape", "wahwah_optima": "modelling/landscape",
+    "speed_limit": "modelling/landscape", "coherence": "modelling/decoherence", "virtual_z": "modelling/decoherence",
+    "idle_model": "modelling/decoherence", "t2": "modelling/decoherence", "fig3": "modelling/rb", "figS4": "modelling/rb",
+    "rb_": "modelling/rb", "estimator_": "modelling/rb", "fig4": "modelling/qpt", "figS5": "modelling/qpt",
+    "qpt": "modelling/qpt", "tuneup": "modelling/readout", "readout": "modelling/readout",
+    "inference": "modelling/inference", "predictions": "modelling/inference", "sensitivity": "modelling/inference",
+    "speed_limit_map": "modelling/speed_limit_map", "quantum_speed_limit": "modelling/speed_limit_map",
+    "speed_limits": "modelling/speed_limit_map", "robustness": "modelling/robustness",
+    "optimal_pulses": "modelling/optimal", "chip": "modelling/chip", "simultaneous_rb": "modelling/chip",
+}
+DOCS_FALLBACK = "modelling/index"  # a figure or table without an entry
+
+
+def docs_page(name: str) -> str:
+    """The docs page (path under docs/, no suffix) of report figure or table ``name``."""
+    if name in DOCS_PAGES:
+        return DOCS_PAGES[name]
+    prefixes = [p for p in DOCS_PAGES if name.startswith(p)]
+    return DOCS_PAGES[max(prefixes, key=len)] if prefixes else DOCS_FALLBACK
+
+
+def docs_link(name: str, base: str | None = None) -> str:
+    """The URL of ``name``'s docs page: ``base`` (default: $WAHWAH_DOCS_URL, else :data:`DOCS_URL`) + page + .html."""
+    if base is None:
+        base = os.environ.get(DOCS_URL_VARIABLE) or DOCS_URL
+    return f"{base}{docs_page(name)}.html"
 
 
 def declared(pattern: str, paths) -> list[str]:
@@ -248,7 +283,7 @@ def figure_info(figures: list[str], targets, captions: dict, values: dict) -> di
             label = fill(entry.get("label", name), values, **extra) if section != "beyond" else name
             shows = fill(entry.get("shows", ""), values, **extra)
         info[name] = {"category": CATEGORIES[section], "caption": caption,
-                      "data": f"results/figures/{csv}.csv" if csv else "",
+                      "data": f"results/figures/{csv}.csv" if csv else "", "docs": docs_link(name),
                       "labels": {"#": f"{count[section]:02d}", "figure": label, "shows": shows}}
     return info
 
@@ -260,7 +295,8 @@ def table_info(tables: list[str], captions: dict, values: dict) -> dict[str, dic
     entries = captions.get("tables", {})
     for i, name in enumerate(tables, start=1):
         holds = fill(entries.get(name, f"table {name}"), values)
-        info[name] = {"labels": {"#": f"{i:02d}", "file": f"{name}.csv", "holds": holds}, "holds": holds}
+        info[name] = {"labels": {"#": f"{i:02d}", "file": f"{name}.csv", "holds": holds}, "holds": holds,
+                      "docs": docs_link(name)}
     return info
 
 
