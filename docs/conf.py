@@ -30,6 +30,7 @@ nb_execution_in_temp = False
 nb_execution_timeout = 120
 nb_execution_raise_on_error = True
 nb_execution_show_tb = True
+nb_merge_streams = True  # a command's output as one block
 nb_kernel_rgx_aliases = {".*": "python3"}
 
 autodoc_default_options = {"members": True, "undoc-members": False, "show-inheritance": False}
