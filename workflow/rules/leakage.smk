@@ -110,6 +110,7 @@ rule figS3:
     input:
         landscapes=expand("results/landscape/{panel}.npz", panel=PANEL_NAMES),
         optima="results/tables/wahwah_optima.csv",
+        devices=expand("results/device/bias{bias}.json", bias=BIAS_POINTS),
         code=src("figures/landscape"),
     output:
         csv="results/figures/figS3.csv",

@@ -24,7 +24,15 @@ if snakemake.rule == "figS3_measured_procedure":
         log.info("theta %s: %s", row.theta, {k: float(f"{v:.4g}") if isinstance(v, float) else v for k, v in row.items()})
     write_table(snakemake.output.csv, data, {**p.panel, "procedure": p.procedure})
 else:
+    import json
+    from pathlib import Path
+
     from wahwah.figures.landscape import panel_frame, plot_figS3
+
+    deltas = {}  # bias point -> delta / 2 pi (MHz), from the device summaries
+    for path in snakemake.input.get("devices", []):
+        summary = json.loads(Path(path).read_text())
+        deltas[int(summary["bias_point"])] = summary["delta_MHz"]
 
     frames = []
     for (bias, tg, theta), path in zip(snakemake.params.panels, snakemake.input.landscapes):
@@ -37,6 +45,7 @@ else:
     for (bias, tg), sel in data.groupby(["bias_point", "tg_ns"]):
         pdf, png = outputs[(int(bias), float(tg))]
         opt = optima[(optima.bias_point == bias) & (optima.tg_ns == tg)]
-        save(plot_figS3(sel, opt), pdf, png)
+        letters = ("b", "d") if Path(png).stem == "figS3" else None  # the paper's simulated panels
+        save(plot_figS3(sel, opt, delta_MHz=deltas.get(int(bias)), letters=letters), pdf, png)
         log.info("%s: %d points", pdf, len(sel))
     write_table(snakemake.output.csv, data)

@@ -7,6 +7,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm
 
+from wahwah.figures.style import panel_letter
+
 THETA_LABELS = {"pi": r"$\pi$", "pi/2": r"$\pi/2$"}
 FIGS3_COLUMNS = ["bias_point", "tg_ns", "theta", "Am", "fm_MHz", "max_P2b", "gate_error", "internal_leakage",
                  "valid"]
@@ -23,15 +25,19 @@ def panel_frame(keys: dict, arrays: dict) -> pd.DataFrame:
     return frame[FIGS3_COLUMNS]
 
 
-def plot_figS3(data: pd.DataFrame, optima: pd.DataFrame, vmin: float = 1e-6):
+def plot_figS3(data: pd.DataFrame, optima: pd.DataFrame, vmin: float = 1e-6, delta_MHz: float | None = None,
+               letters: tuple[str, str] | None = None):
     """Image plots of max_phi P2b for pi and pi/2 (columns) of one (bias point, t_g).
 
-    Invalid points are grey; circles mark Table S3's manual optima, stars the simulated ones.
+    Invalid points are grey; circles mark Table S3's manual optima (where the table has one), stars
+    the simulated ones: the lowest max_phi P2b among the points whose gate error is below the cap
+    (white dashed contour; the region beyond it hatched). ``letters``: the paper's panel letters
+    (Fig. S3's simulated panels are (b) and (d)). Legend below the panels.
     """
-    fig, axes = plt.subplots(1, 2, figsize=(7.4, 3.2), sharey=True, constrained_layout=True)
+    fig, axes = plt.subplots(1, 2, figsize=(7.4, 3.6), sharey=True, constrained_layout=True)
     norm = LogNorm(vmin=vmin, vmax=1.0)
     image = None
-    for ax, theta in zip(axes, THETA_LABELS):
+    for k, (ax, theta) in enumerate(zip(axes, THETA_LABELS)):
         sel = data[data.theta == theta]
         am, fm = np.sort(sel.Am.unique()), np.sort(sel.fm_MHz.unique())
         values = sel.pivot(index="fm_MHz", columns="Am", values="max_P2b").loc[fm, am].to_numpy()
@@ -40,15 +46,39 @@ def plot_figS3(data: pd.DataFrame, optima: pd.DataFrame, vmin: float = 1e-6):
         image = ax.pcolormesh(am, fm, np.ma.masked_invalid(np.clip(values, vmin, None)), norm=norm, cmap=cmap,
                               shading="nearest")
         opt = optima[optima.theta == theta]
-        ax.plot(opt.Am_paper, opt.fm_MHz_paper, "o", mfc="none", mec="w", mew=1.5, ms=8, label="Table S3")
-        ax.plot(opt.Am_opt, opt.fm_MHz_opt, "*", color="#ff7f0e", mec="k", mew=0.5, ms=11, label="simulated optimum")
+        if len(opt) and np.isfinite(opt.gate_error_cap.iloc[0]):
+            cap = opt.gate_error_cap.iloc[0]
+            error = sel.pivot(index="fm_MHz", columns="Am", values="gate_error").loc[fm, am].to_numpy()
+            if np.nanmin(error) < cap < np.nanmax(error):
+                ax.contour(am, fm, error, levels=[cap], colors="w", linewidths=0.9, linestyles="--")
+                ax.contourf(am, fm, np.where(np.isfinite(error), error, 0.0), levels=[cap, np.inf], colors="none",
+                            hatches=["////"])
+            ax.text(0.02, 0.02, f"gate-error cap {cap:.2g}", transform=ax.transAxes, fontsize=6.5, color="w",
+                    va="bottom", ha="left")
+        paper = opt[np.isfinite(opt.Am_paper)]
+        if len(paper):
+            ax.plot(paper.Am_paper, paper.fm_MHz_paper, "o", mfc="none", mec="w", mew=1.5, ms=8,
+                    label="Table S3 (manual optimum)")
+        ax.plot(opt.Am_opt, opt.fm_MHz_opt, "*", color="#ff7f0e", mec="k", mew=0.5, ms=11,
+                label="simulated optimum (gate error below the cap)")
         ax.set_xlabel(r"$A_m$")
         ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
+        if letters:
+            panel_letter(ax, letters[k])
     axes[0].set_ylabel(r"$\omega_m/2\pi$ (MHz)")
-    axes[1].legend(loc="upper right", fontsize=7, framealpha=0.8)
+    entries = {}
+    for ax in axes:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            entries.setdefault(label, h)
+    if "Table S3 (manual optimum)" in entries:  # its white ring, drawn dark on the white legend
+        entries["Table S3 (manual optimum)"] = plt.Line2D([], [], ls="none", marker="o", mfc="none", mec="0.2",
+                                                          mew=1.5, ms=8)
+    entries["gate error = cap (hatched: above it)"] = plt.Line2D([], [], color="0.3", ls="--", lw=0.9)
+    fig.legend(list(entries.values()), list(entries), loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     fig.colorbar(image, ax=axes, label=r"$\max_\phi P_2^b$")
     keys = data.iloc[0]
-    fig.suptitle(f"bias point {keys.bias_point}, $t_g$ = {keys.tg_ns:g} ns", fontsize=9)
+    delta = "" if delta_MHz is None else f", $\\delta/2\\pi$ = {delta_MHz:.0f} MHz"
+    fig.suptitle(f"bias point {keys.bias_point}{delta}, $t_g$ = {keys.tg_ns:g} ns", fontsize=9)
     return fig
 
 
