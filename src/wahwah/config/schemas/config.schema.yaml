@@ -10,10 +10,12 @@ properties:
   device: {type: string, description: path of the device YAML file}
   device_overrides: {type: object, default: {}, description: deep-merged onto the device file}
   bias_points:
+    description: "Q_b bias points to simulate (keys of the device's `bias_points`)"
     type: array
     minItems: 1
     items: {type: integer}
   gate_times_ns:
+    description: "gate times t_g of all calibrated gates"
     type: array
     minItems: 1
     items: {$ref: "#/$defs/positive"}
@@ -22,10 +24,11 @@ properties:
     additionalProperties: false
     required: [table]
     properties:
-      sigma_over_tg: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25}
-      edge_offset: {type: boolean, default: false}
-      sample_rate_GSps: {$ref: "#/$defs/positive", default: 1.0}
+      sigma_over_tg: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.25, description: "Gaussian width sigma / t_g (sigma = 4 ns at 16 ns)"}
+      edge_offset: {type: boolean, default: false, description: "subtract the Gaussian's edge value (not in Eq. 1)"}
+      sample_rate_GSps: {$ref: "#/$defs/positive", default: 1.0, description: "clock of the exported (I, Q) waveforms"}
       table:
+        description: "rows `{bias_point, tg_ns, target, envelope, theta, Am, fm_MHz, beta_ns}`"
         type: array
         items:
           type: object
@@ -44,71 +47,74 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, default: 1.0e-6}
+      xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, default: 1.0e-6, description: "convergence of A_theta / first estimate and of beta (ns)"}
   numerics:
     type: object
     additionalProperties: false
     properties:
-      levels: {type: integer, minimum: 3, maximum: 8, default: 4}
-      dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
+      levels: {type: integer, minimum: 3, maximum: 8, default: 4, description: "levels per transmon (3 to 8); 3 is the paper's truncation"}
+      dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "step of the 4th-order Magnus propagator"}
   stroboscopic:
     type: object
     additionalProperties: false
     properties:
-      bias_point: {type: integer, default: 1}
-      tg_ns: {$ref: "#/$defs/positive", default: 16}
-      buffer_ns: {type: number, minimum: 0, default: 2.0}
-      n_pulses: {type: integer, minimum: 1, default: 4}
+      bias_point: {type: integer, default: 1, description: "bias point of Figs. 2 and S2"}
+      tg_ns: {$ref: "#/$defs/positive", default: 16, description: "gate time of Figs. 2 and S2"}
+      buffer_ns: {type: number, minimum: 0, default: 2.0, description: "buffer t_b after each pulse"}
+      n_pulses: {type: integer, minimum: 1, default: 4, description: "pulses in the train"}
       phase_step_deg:
+        description: "phase step phi (pulse j has phase j*phi)"
         type: object
         additionalProperties: false
         properties:
           pi: {type: number, default: 237.0}
           pi/2: {type: number, default: 319.0}
-      pulse_parameters: {type: string, enum: [paper, calibrated], default: paper}
+      pulse_parameters: {type: string, enum: [paper, calibrated], default: paper, description: "`paper`: Table S3 beta, A_theta calibrated; `calibrated`: both calibrated"}
   decoherence:
     type: object
     additionalProperties: false
     default: {}
     properties:
-      bias_point: {type: integer, default: 1}
-      tg_ns: {$ref: "#/$defs/positive", default: 16}
-      pulse_parameters: {type: string, enum: [paper, calibrated], default: paper}
-      superop_dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
-      t_max_us: {$ref: "#/$defs/positive", default: 4.0}
-      quadrature_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4}
-      cache_dir: {type: string, default: results/superops/cache}
+      bias_point: {type: integer, default: 1, description: "bias point of the coherence, virtual-Z and idling experiments (Table S2 is measured there)"}
+      tg_ns: {$ref: "#/$defs/positive", default: 16, description: "gate time of the pulses these experiments use"}
+      pulse_parameters: {type: string, enum: [paper, calibrated], default: paper, description: "which `gates.csv` rows they use (`paper` or `calibrated`)"}
+      superop_dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "Magnus step of gate superoperators; converged to <= 1e-6 (spectral norm) by `tests/test_superop.py`"}
+      t_max_us: {$ref: "#/$defs/positive", default: 4.0, description: "longest sequence any stage simulates; sets the quasi-static quadrature nodes"}
+      quadrature_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4, description: "allowed error of the quasi-static dephasing factor up to `t_max_us`"}
+      cache_dir: {type: string, default: results/superops/cache, description: "hash-keyed superoperator cache (`<key>.npz`)"}
       correlation_time_us:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          qa: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null}
-          qb: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}, {type: string, enum: [fitted]}], default: null}
-      telegraph_states: {type: integer, minimum: 3, maximum: 80, default: 25}
+          qa: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null, description: "low-frequency noise per transmon: `null` quasi-static (Gauss-Hermite), a number: telegraph ensemble with that correlation time; `fitted` (Q_b only): the tau_c the RB stage's noise fit gives (see \"Randomized benchmarking\")"}
+          qb: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}, {type: string, enum: [fitted]}], default: null, description: "low-frequency noise per transmon: `null` quasi-static (Gauss-Hermite), a number: telegraph ensemble with that correlation time; `fitted` (Q_b only): the tau_c the RB stage's noise fit gives (see \"Randomized benchmarking\")"}
+      telegraph_states: {type: integer, minimum: 3, maximum: 80, default: 25, description: "members of a telegraph ensemble (fluctuators + 1)"}
       coherence:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          pulse_parameters: {type: string, enum: [paper, calibrated], default: calibrated}
-          points: {type: integer, minimum: 11, default: 81}
-          ramsey_span: {$ref: "#/$defs/positive", default: 3.0}
-          echo_span: {$ref: "#/$defs/positive", default: 3.0}
-          fringes: {$ref: "#/$defs/positive", default: 6}
+          pulse_parameters: {type: string, enum: [paper, calibrated], default: calibrated, description: "gates of the Ramsey / echo experiments (see \"Fits\")"}
+          points: {type: integer, minimum: 11, default: 81, description: "free times per Ramsey / echo experiment"}
+          ramsey_span: {$ref: "#/$defs/positive", default: 3.0, description: "Ramsey window in units of Table S2's T2Ramsey"}
+          echo_span: {$ref: "#/$defs/positive", default: 3.0, description: "echo window in units of Table S2's T2echo"}
+          fringes: {$ref: "#/$defs/positive", default: 6, description: "artificial-detuning periods across the Ramsey window"}
       virtual_z:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          n_max: {type: integer, minimum: 2, default: 8}
-          buffer_ns: {type: number, minimum: 0, default: 2.0}
+          n_max: {type: integer, minimum: 2, default: 8, description: "driven pulses n = 0 ... n_max in the echo"}
+          buffer_ns: {type: number, minimum: 0, default: 2.0, description: "buffer after each driven pulse"}
           axes:
+            description: "rotation axes of the driven pulses"
             type: array
             minItems: 1
             items: {type: string, enum: [x, y]}
             default: [x, y]
           qb_drive_coupling_to_qa:
+            description: "lambda_1 of the omega_01^b drive on Q_a for the Q_a rows: `derived` (the device file's: Rabi table 1.0, or the calibrated device's), `fitted` (the inference stage's posterior mean, fitted with the other couplings) or a number"
             oneOf:
               - {type: string, enum: [derived, fitted]}
               - {type: number, exclusiveMinimum: 0}
@@ -118,43 +124,46 @@ properties:
             additionalProperties: false
             default: {}
             properties:
-              min: {$ref: "#/$defs/positive", default: 0.25}
-              max: {$ref: "#/$defs/positive", default: 2.5}
-              points: {type: integer, minimum: 2, default: 10}
-          optima_table: {type: [string, "null"], default: null}
+              min: {$ref: "#/$defs/positive", default: 0.25, description: "scan of that lambda_1 (lambda_2/lambda_1 kept); also the root-finding bracket"}
+              max: {$ref: "#/$defs/positive", default: 2.5, description: "scan of that lambda_1 (lambda_2/lambda_1 kept); also the root-finding bracket"}
+              points: {type: integer, minimum: 2, default: 10, description: "scan of that lambda_1 (lambda_2/lambda_1 kept); also the root-finding bracket"}
+          optima_table: {type: [string, "null"], default: null, description: "table of optimised Wah-Wah pulses (the landscape stage); when set it becomes an input and adds `parameters: optimised` rows"}
       idling:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          transmon: {type: string, enum: [qa, qb], default: qb}
-          t_max_us: {$ref: "#/$defs/positive", default: 4.0}
-          points: {type: integer, minimum: 2, default: 81}
+          transmon: {type: string, enum: [qa, qb], default: qb, description: "true-idling simulation (figure `idle_model`)"}
+          t_max_us: {$ref: "#/$defs/positive", default: 4.0, description: "true-idling simulation (figure `idle_model`)"}
+          points: {type: integer, minimum: 2, default: 81, description: "true-idling simulation (figure `idle_model`)"}
   rb:
     type: object
     additionalProperties: false
     default: {}
     description: randomized benchmarking (Figs. 3 and S4)
     properties:
-      bias_point: {type: integer, default: 1}
+      bias_point: {type: integer, default: 1, description: "bias point of the RB stage"}
       gate_times_ns:
+        description: "t_g of RB (each must be in `gate_times_ns`); 16 ns is Fig. 3, the others Fig. S4"
         type: array
         minItems: 1
         items: {$ref: "#/$defs/positive"}
         default: [16, 20, 24]
-      span_us: {$ref: "#/$defs/positive", default: 4.0}
-      trains: {type: integer, minimum: 1, default: 5}
-      randomisations: {type: integer, minimum: 1, default: 8}
-      seed: {type: integer, minimum: 0, default: 2014}
+      span_us: {$ref: "#/$defs/positive", default: 4.0, description: "every sequence spans this: N_max = floor((span/(t_g+t_b) - 1)/2); <= `decoherence.t_max_us`"}
+      trains: {type: integer, minimum: 1, default: 5, description: "pi/2 trains per transmon and Pauli randomisations of each (40 sequences)"}
+      randomisations: {type: integer, minimum: 1, default: 8, description: "pi/2 trains per transmon and Pauli randomisations of each (40 sequences)"}
+      seed: {type: integer, minimum: 0, default: 2014, description: "seeds the trains, Paulis and recoveries (per transmon and Pauli set) and the bootstrap"}
       pauli_sets:
+        description: "`experiment`: {I, +-X, +-Y} 1/5 each (what was run); `corrected`: I 1/4, +-X, +-Y, +-Z 1/8 (Z virtual); the first is what fig3/figS4 fill, the others are open markers beside it"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: string, enum: [experiment, corrected]}
         default: [experiment, corrected]
-      data_points: {type: integer, minimum: 4, default: 30}
-      drag_parameters: {type: string, enum: [paper, calibrated], default: calibrated}
+      data_points: {type: integer, minimum: 4, default: 30, description: "N values per decay, evenly spaced on 0 ... N_max"}
+      drag_parameters: {type: string, enum: [paper, calibrated], default: calibrated, description: "`gates.csv` rows of the DRAG pulses (`calibrated`: A and beta; `paper`: Table S3 beta)"}
       wahwah_parameters:
+        description: "Q_a Wah-Wah pulse sets: Table S3 (A calibrated), the RB operating point of the optimiser"
         type: array
         minItems: 1
         uniqueItems: true
@@ -165,31 +174,32 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          tb_min_ns: {type: number, minimum: 0, default: 2.0}
-          tb_step_ns: {$ref: "#/$defs/positive", default: 4.0}
-          points: {type: integer, minimum: 1, default: 12}
+          tb_min_ns: {type: number, minimum: 0, default: 2.0, description: "t_b scan of standard RB"}
+          tb_step_ns: {$ref: "#/$defs/positive", default: 4.0, description: "t_b scan of standard RB"}
+          points: {type: integer, minimum: 1, default: 12, description: "t_b scan of standard RB"}
       alternating:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          tb_min_ns: {oneOf: [{type: "null"}, {type: number, minimum: 0}], default: null}
-          tb_step_ns: {$ref: "#/$defs/positive", default: 4.0}
-          points: {type: integer, minimum: 1, default: 8}
-      virtual_z: {type: boolean, default: true}
-      bootstrap_resamples: {type: integer, minimum: 10, default: 200}
-      extrapolation_points: {type: integer, minimum: 3, default: 10}
+          tb_min_ns: {oneOf: [{type: "null"}, {type: number, minimum: 0}], default: null, description: "t_b scan of alternating RB; `null` = t_g + 4 ns; a smaller value is rejected"}
+          tb_step_ns: {$ref: "#/$defs/positive", default: 4.0, description: "t_b scan of alternating RB; `null` = t_g + 4 ns; a smaller value is rejected"}
+          points: {type: integer, minimum: 1, default: 8, description: "t_b scan of alternating RB; `null` = t_g + 4 ns; a smaller value is rejected"}
+      virtual_z: {type: boolean, default: true, description: "compensate the induced phases both ways (`false`: the gates' own virtual Z only)"}
+      bootstrap_resamples: {type: integer, minimum: 10, default: 200, description: "resamples of the sequences for the 95 % intervals"}
+      extrapolation_points: {type: integer, minimum: 3, default: 10, description: "the linear EPS(t_s) fit uses the first this many t_s"}
       noise_fit:
         type: object
         additionalProperties: false
         default: {}
         properties:
           correlation_times_us:
+            description: "tau_c scanned for figure `rb_noise` (and the fit); quasi-static is always added"
             type: array
             minItems: 2
             items: {$ref: "#/$defs/positive"}
             default: [0.95, 1.0, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0]
-          target_eps: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.004}
+          target_eps: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.004, description: "the measurement `decoherence.correlation_time_us.qb: fitted` is fitted to: Q_b's standard-RB EPS at t_b = `rb.standard.tb_min_ns` (paper: 0.4 %, Fig. 3b)"}
   protocol:
     type: object
     additionalProperties: false
@@ -197,6 +207,7 @@ properties:
     description: the paper's RB protocol repeated with fresh seeds (issue 19, section 2), at the RB stage's main t_g
     properties:
       cases:
+        description: "the cases repeated; also `qb_alternating_wahwah_optimised` (each Wah-Wah set must be in `rb.wahwah_parameters`)"
         type: array
         minItems: 1
         uniqueItems: true
@@ -204,28 +215,30 @@ properties:
                                      qb_standard, qa_standard]}
         default: [qb_alternating_drag, qb_alternating_wahwah_paper, qb_standard, qa_standard]
       pauli_sets:
+        description: "Pauli sets of the default run's study"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: string, enum: [experiment, corrected]}
         default: [experiment]
-      repeats: {type: integer, minimum: 2, default: 20}
+      repeats: {type: integer, minimum: 2, default: 20, description: "repeats per case in the default run (>= 2)"}
       shots:
+        description: "single shots per sequence and data point (each >= 1); the first is the scorecard's and the figure's"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: integer, minimum: 1}
         default: [1000]
-      bootstrap_resamples: {type: integer, minimum: 10, default: 50}
-      seed: {type: integer, minimum: 0, default: 19}
+      bootstrap_resamples: {type: integer, minimum: 10, default: 50, description: "resamples of each repeat's sequences for its interval (>= 10)"}
+      seed: {type: integer, minimum: 0, default: 19, description: "seeds every draw, readout and bootstrap of the study"}
       full:
         type: object
         additionalProperties: false
         default: {}
         description: the target `protocol` (the full study; in rule all only if enabled)
         properties:
-          enabled: {type: boolean, default: false}
-          repeats: {type: integer, minimum: 2, default: 200}
+          enabled: {type: boolean, default: false, description: "true: rule all builds the full study too (the smoke config does)"}
+          repeats: {type: integer, minimum: 2, default: 200, description: "the target `protocol` (add `corrected` for the proper Pauli set: twice the time)"}
           pauli_sets:
             type: array
             minItems: 1
@@ -308,28 +321,31 @@ properties:
     description: process tomography of idling Q_b (Figs. 4 and S5), at rb.bias_point
     properties:
       gate_times_ns:
+        description: "t_g of the Q_a RB pulses during the idle (each must be in `rb.gate_times_ns`)"
         type: array
         minItems: 1
         items: {$ref: "#/$defs/positive"}
         default: [16, 20, 24]
       t_idle_us:
+        description: "idle times t_i (16); with the preparation and pre-rotation pulses within `decoherence.t_max_us`"
         type: array
         minItems: 2
         items: {type: number, minimum: 0}
         default: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
-      tb_ns: {type: number, minimum: 0, default: 2.0}
-      trains: {type: integer, minimum: 1, default: 8}
-      randomisations: {type: integer, minimum: 1, default: 8}
-      seed: {type: integer, minimum: 0, default: 2015}
-      shots_per_sequence: {type: integer, minimum: 1, default: 500}
-      bootstrap_resamples: {type: integer, minimum: 10, default: 200}
+      tb_ns: {type: number, minimum: 0, default: 2.0, description: "buffer after each Q_a pulse during the idle"}
+      trains: {type: integer, minimum: 1, default: 8, description: "Q_a RB sequences (8 seeds x 8 Pauli randomisations = 64)"}
+      randomisations: {type: integer, minimum: 1, default: 8, description: "Q_a RB sequences (8 seeds x 8 Pauli randomisations = 64)"}
+      seed: {type: integer, minimum: 0, default: 2015, description: "Q_a RB sequences (8 seeds x 8 Pauli randomisations = 64)"}
+      shots_per_sequence: {type: integer, minimum: 1, default: 500, description: "readout shots per setting and sequence"}
+      bootstrap_resamples: {type: integer, minimum: 10, default: 200, description: "resamples of the sequences for the F_gate intervals"}
       wahwah_parameters:
+        description: "Q_a Wah-Wah pulse sets (each in `rb.wahwah_parameters`)"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: string, enum: [paper, optimised]}
         default: [paper, optimised]
-      heatmap_t_idle_us: {type: number, minimum: 0, default: 1.0}
+      heatmap_t_idle_us: {type: number, minimum: 0, default: 1.0, description: "t_i of figure `qpt_ptm` (one of `t_idle_us`)"}
       budget:
         type: object
         additionalProperties: false
@@ -337,16 +353,19 @@ properties:
         description: error budget of the shortfall to true idling (exact process, variants)
         properties:
           gate_times_ns:
+            description: "t_g of the QPT budget (each in `qpt.gate_times_ns`; about 3 s each)"
             type: array
             minItems: 1
             items: {$ref: "#/$defs/positive"}
             default: [16]
           t_idle_us:
+            description: "idle times of the budget (> 0, within `decoherence.t_max_us`)"
             type: array
             minItems: 1
             items: {type: number, exclusiveMinimum: 0}
             default: [0.1, 0.25, 0.5, 1.0]
           variants:
+            description: "`full`, `no_noise`, `exact_virtual_z`, `no_qb_frequency_noise`, `no_qb_white_dephasing`, `no_qb_relaxation` (must contain `full`)"
             type: array
             minItems: 1
             uniqueItems: true
@@ -359,42 +378,42 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      Am_min: {type: number, minimum: -1, maximum: 0, default: -1.0}
-      Am_max: {type: number, minimum: 0, maximum: 1, default: 1.0}
-      n_Am: {type: integer, minimum: 3, default: 41}
-      fm_min_MHz: {type: number, minimum: 0, default: 0.0}
-      fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 100.0}
-      n_fm: {type: integer, minimum: 2, default: 41}
-      n_phases: {type: integer, minimum: 1, default: 200}
-      n_pulses: {type: integer, minimum: 1, default: 4}
-      buffer_ns: {type: number, minimum: 0, default: 2.0}
-      beta_start_ns: {type: number, default: 0.5}
-      max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-2}
-      calibration_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, default: 1.0e-7}
-      max_iterations: {type: integer, minimum: 1, default: 40}
+      Am_min: {type: number, minimum: -1, maximum: 0, default: -1.0, description: "A_m grid of Fig. S3; must contain A_m = 0 (the DRAG column)"}
+      Am_max: {type: number, minimum: 0, maximum: 1, default: 1.0, description: "A_m grid of Fig. S3; must contain A_m = 0 (the DRAG column)"}
+      n_Am: {type: integer, minimum: 3, default: 41, description: "A_m grid of Fig. S3; must contain A_m = 0 (the DRAG column)"}
+      fm_min_MHz: {type: number, minimum: 0, default: 0.0, description: "omega_m / 2pi grid"}
+      fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 100.0, description: "omega_m / 2pi grid"}
+      n_fm: {type: integer, minimum: 2, default: 41, description: "omega_m / 2pi grid"}
+      n_phases: {type: integer, minimum: 1, default: 200, description: "phase steps phi = 2 pi k / n_phases; the map is the max over them"}
+      n_pulses: {type: integer, minimum: 1, default: 4, description: "back-to-back Q_a pulses, phases phi, 2 phi, ..."}
+      buffer_ns: {type: number, minimum: 0, default: 2.0, description: "buffer t_b after each pulse"}
+      beta_start_ns: {type: number, default: 0.5, description: "start of the DRAG calibration that seeds every grid row"}
+      max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-2, description: "calibrated points with a larger gate error are invalid (NaN)"}
+      calibration_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, default: 1.0e-7, description: "Newton step (A / A_est and beta / ns) at convergence"}
+      max_iterations: {type: integer, minimum: 1, default: 40, description: "Newton iterations per grid point"}
       dt_ns: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: 0.3, description: "Magnus step of the landscape and optimiser panels; null: numerics.dt_ns"}
-      optimiser_starts: {type: integer, minimum: 1, default: 3}
-      optimiser_max_evals: {type: integer, minimum: 10, default: 200}
+      optimiser_starts: {type: integer, minimum: 1, default: 3, description: "deepest grid valleys refined by Nelder-Mead (Table S3's point is always a further start)"}
+      optimiser_max_evals: {type: integer, minimum: 10, default: 200, description: "objective evaluations per start"}
       measured_procedure:
         type: object
         additionalProperties: false
         default: {}
         description: Fig. S3's measured maps by the experiment's procedure (beta interpolated in f_m), bias point 1, t_g = 16 ns
         properties:
-          enabled: {type: boolean, default: true}
-          n_phases: {type: integer, minimum: 1, default: 80}
+          enabled: {type: boolean, default: true, description: "build `results/landscape/measured_bias1_tg16_{pi,pi2}.npz` and figure `figS3_measured_procedure` in `rule all`"}
+          n_phases: {type: integer, minimum: 1, default: 80, description: "phases of the procedure's maximum (the caption's 80)"}
   readout:
     type: object
     additionalProperties: false
     default: {}
     description: dispersive readout, beta calibration, 1-2 pulses and the pulse tune-up (issue 9), at rb.bias_point
     properties:
-      tg_ns: {$ref: "#/$defs/positive", default: 16}
-      shots: {type: integer, minimum: 1, default: 10000}
-      seed: {type: integer, minimum: 0, default: 2014}
-      buffer_ns: {type: number, minimum: 0, default: 2.0}
-      tuneup_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.2}
-      beta12_start_ns: {type: number, default: 0.3}
+      tg_ns: {$ref: "#/$defs/positive", default: 16, description: "t_g of the preparation, pre-rotation and tune-up pulses (must be one of `gate_times_ns`)"}
+      shots: {type: integer, minimum: 1, default: 10000, description: "shots per setting (each preparation of the beta calibration, each tune-up pair); integer >= 1"}
+      seed: {type: integer, minimum: 0, default: 2014, description: "seeds the shot noise: `[seed, transmon index, 0]` calibration, `[seed, transmon index, 1 + transition]` tune-up"}
+      buffer_ns: {type: number, minimum: 0, default: 2.0, description: "t_b after each pulse (preparations and tune-up pairs)"}
+      tuneup_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.2, description: "the tune-up also runs with A_theta and beta of the tuned pulses scaled by 1 +- this; in (0, 1)"}
+      beta12_start_ns: {type: number, default: 0.3, description: "start of the 1-2 DRAG calibration (A and beta calibrated, `calibration.xtol`)"}
   speed_map:
     type: object
     additionalProperties: false
@@ -460,12 +479,14 @@ properties:
       enabled: {type: boolean, default: false, description: "true: rule all builds the robustness table and figure"}
       bias_point: {type: integer, default: 1, description: operating points of this bias point (one of bias_points)}
       families:
+        description: "pulse families (registry `wahwah.experiments.robustness.FAMILIES`; `optimal`: the exported samples of `results/waveforms/optimal_bias<b>.csv`)"
         type: array
         minItems: 1
         uniqueItems: true
         items: {type: string, enum: [drag, wahwah, optimal]}
         default: [drag, wahwah, optimal]
       thetas:
+        description: "rotation angles"
         type: array
         minItems: 1
         uniqueItems: true
@@ -480,8 +501,8 @@ properties:
         default: {}
         description: delta-error scan of the robustness width, 0, +-step, ... up to +-max_MHz (edges bisected)
         properties:
-          max_MHz: {$ref: "#/$defs/positive", default: 20.0}
-          step_MHz: {$ref: "#/$defs/positive", default: 0.25}
+          max_MHz: {$ref: "#/$defs/positive", default: 20.0, description: "delta-error scan of the width (edges bisected to step / 4096)"}
+          step_MHz: {$ref: "#/$defs/positive", default: 0.25, description: "delta-error scan of the width (edges bisected to step / 4096)"}
       awg:
         type: object
         additionalProperties: false
@@ -489,7 +510,7 @@ properties:
         description: the AWG model (wahwah.physics.awg)
         properties:
           sample_rate_GSps: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}], default: null, description: "null: pulses.sample_rate_GSps"}
-          filter: {type: string, enum: [first_order, gaussian], default: first_order}
+          filter: {type: string, enum: [first_order, gaussian], default: first_order, description: "low-pass: `first_order` (RC) or `gaussian`"}
           bandwidth_MHz: {$ref: "#/$defs/positive", default: 100.0, description: 3 dB bandwidth of the low-pass}
           bits:
             type: array
@@ -520,19 +541,20 @@ properties:
             default: {}
             description: delta / 2pi grid (plus every bias point's delta if speed_map.bias_point_deltas)
             properties:
-              min: {type: number, default: -150.0}
-              max: {type: number, default: 150.0}
-              step: {$ref: "#/$defs/positive", default: 30.0}
+              min: {type: number, default: -150.0, description: "the bound's delta grid (plus the bias points' if `speed_map.bias_point_deltas`)"}
+              max: {type: number, default: 150.0, description: "the bound's delta grid (plus the bias points' if `speed_map.bias_point_deltas`)"}
+              step: {$ref: "#/$defs/positive", default: 30.0, description: "the bound's delta grid (plus the bias points' if `speed_map.bias_point_deltas`)"}
           tg_ns:
             type: object
             additionalProperties: false
             default: {}
             description: gate times min, min + step, ... <= max; whole samples at pulses.sample_rate_GSps
             properties:
-              min: {$ref: "#/$defs/positive", default: 4.0}
-              max: {$ref: "#/$defs/positive", default: 32.0}
-              step: {$ref: "#/$defs/positive", default: 1.0}
+              min: {$ref: "#/$defs/positive", default: 4.0, description: "its t_g grid; whole samples at `pulses.sample_rate_GSps`"}
+              max: {$ref: "#/$defs/positive", default: 32.0, description: "its t_g grid; whole samples at `pulses.sample_rate_GSps`"}
+              step: {$ref: "#/$defs/positive", default: 1.0, description: "its t_g grid; whole samples at `pulses.sample_rate_GSps`"}
           thetas:
+            description: "rotation angles"
             type: array
             minItems: 1
             uniqueItems: true
@@ -554,8 +576,9 @@ properties:
     default: {}
     description: calibration of the uncertain couplings on the training data (config/README.md, "Inference")
     properties:
-      enabled: {type: boolean, default: true}
+      enabled: {type: boolean, default: true, description: "the inference stage (fit, profile, predictive RB/QPT, predictions, sensitivity, the scorecard's `calibrated_value`)"}
       parameters:
+        description: "`{name, width}`: fitted parameters (`lambda1_b`, `lambda2_b`, `lambda2_a`, `lambda1_qb_drive_on_qa`, `lambda2_qb_drive_on_qb`, `delta_offset_MHz`); prior centre = the device file's value, `width` = 1 sd (> 0)"
         type: array
         default: []
         items:
@@ -566,6 +589,7 @@ properties:
             name: {type: string}
             width: {$ref: "#/$defs/positive", description: 1-sd prior width in the parameter's unit}
       observations:
+        description: "`{name, value, sigma, source}`: training data (names of `wahwah.experiments.observables.OBSERVABLES`); RB and QPT names are refused (held out)"
         type: array
         default: []
         items:
@@ -582,34 +606,35 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          sobol_points: {type: integer, minimum: 1, default: 16}
+          sobol_points: {type: integer, minimum: 1, default: 16, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
           box: {$ref: "#/$defs/positive", default: 2.5, description: global stage covers |z| <= box prior widths}
-          starts: {type: integer, minimum: 1, default: 2}
-          max_nfev: {type: integer, minimum: 1, default: 30}
-          seed: {type: integer, default: 2013}
-          importance_draws: {type: integer, minimum: 2, default: 32}
+          starts: {type: integer, minimum: 1, default: 2, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
+          max_nfev: {type: integer, minimum: 1, default: 30, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
+          seed: {type: integer, default: 2013, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
+          importance_draws: {type: integer, minimum: 2, default: 32, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
       profile:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          parameter: {type: string, default: lambda2_b}
-          points: {type: integer, minimum: 3, default: 3}
+          parameter: {type: string, default: lambda2_b, description: "likelihood profile (the others re-fitted) over centre +- span widths, plus the posterior mean +- 1, 2 sd"}
+          points: {type: integer, minimum: 3, default: 3, description: "likelihood profile (the others re-fitted) over centre +- span widths, plus the posterior mean +- 1, 2 sd"}
           span: {$ref: "#/$defs/positive", default: 2.5, description: profile over centre +- span prior widths}
-          max_nfev: {type: integer, minimum: 1, default: 5}
+          max_nfev: {type: integer, minimum: 1, default: 5, description: "likelihood profile (the others re-fitted) over centre +- span widths, plus the posterior mean +- 1, 2 sd"}
       predictive:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          tg_ns: {$ref: "#/$defs/positive", default: 16.0}
-          draws: {type: integer, minimum: 2, default: 6}
-          seed: {type: integer, default: 2016}
-          chunks: {type: integer, minimum: 1, default: 2}
-          rb_sequences: {type: integer, minimum: 2, default: 8}
-          standard_tb_points: {type: integer, minimum: 2, default: 4}
-          qpt_sequences: {type: integer, minimum: 1, default: 4}
+          tg_ns: {$ref: "#/$defs/positive", default: 16.0, description: "posterior-predictive RB/QPT: t_g (= `readout.tg_ns`, in `rb`/`qpt` gate times), posterior draws, jobs"}
+          draws: {type: integer, minimum: 2, default: 6, description: "posterior-predictive RB/QPT: t_g (= `readout.tg_ns`, in `rb`/`qpt` gate times), posterior draws, jobs"}
+          seed: {type: integer, default: 2016, description: "posterior-predictive RB/QPT: t_g (= `readout.tg_ns`, in `rb`/`qpt` gate times), posterior draws, jobs"}
+          chunks: {type: integer, minimum: 1, default: 2, description: "posterior-predictive RB/QPT: t_g (= `readout.tg_ns`, in `rb`/`qpt` gate times), posterior draws, jobs"}
+          rb_sequences: {type: integer, minimum: 2, default: 8, description: "the reduced members' counts (draws and sensitivity); the posterior mean runs with the stages' own counts"}
+          standard_tb_points: {type: integer, minimum: 2, default: 4, description: "the reduced members' counts (draws and sensitivity); the posterior mean runs with the stages' own counts"}
+          qpt_sequences: {type: integer, minimum: 1, default: 4, description: "the reduced members' counts (draws and sensitivity); the posterior mean runs with the stages' own counts"}
           qpt_t_idle_us:
+            description: "the reduced members' counts (draws and sensitivity); the posterior mean runs with the stages' own counts"
             type: array
             minItems: 2
             items: {type: number, minimum: 0}

@@ -9,32 +9,32 @@ $defs:
     type: object
     additionalProperties: false
     properties:
-      f01_GHz: {$ref: "#/$defs/positive"}
-      anharmonicity_MHz: {type: number, exclusiveMaximum: 0}
+      f01_GHz: {$ref: "#/$defs/positive", description: "0-1 transition frequency"}
+      anharmonicity_MHz: {type: number, exclusiveMaximum: 0, description: "f12 - f01 (negative)"}
       coherence:
         type: object
         additionalProperties: false
         required: [T1_us, T1_21_us, T2_ramsey_us, T2_echo_us]
         properties:
-          T1_us: {$ref: "#/$defs/positive"}
-          T1_21_us: {$ref: "#/$defs/positive"}
-          T2_ramsey_us: {$ref: "#/$defs/positive"}
-          T2_echo_us: {$ref: "#/$defs/positive"}
+          T1_us: {$ref: "#/$defs/positive", description: "Table S2; T2 <= 2 T1 is enforced"}
+          T1_21_us: {$ref: "#/$defs/positive", description: "Table S2; T2 <= 2 T1 is enforced"}
+          T2_ramsey_us: {$ref: "#/$defs/positive", description: "Table S2; T2 <= 2 T1 is enforced"}
+          T2_echo_us: {$ref: "#/$defs/positive", description: "Table S2; T2 <= 2 T1 is enforced"}
       rabi_ratio:
         type: object
         additionalProperties: false
         required: ["01", "12"]
         properties:
-          "01": {$ref: "#/$defs/positive"}
-          "12": {$ref: "#/$defs/positive"}
+          "01": {$ref: "#/$defs/positive", description: "Rabi frequency of equal-amplitude resonant drives, relative to Q_a 0-1"}
+          "12": {$ref: "#/$defs/positive", description: "Rabi frequency of equal-amplitude resonant drives, relative to Q_a 0-1"}
       readout:
         type: object
         additionalProperties: false
         properties:
-          f_resonator_GHz: {$ref: "#/$defs/positive"}
-          kappa_MHz: {$ref: "#/$defs/positive"}
-          chi_MHz: {type: number}
-          single_shot_fidelity: {type: number, exclusiveMinimum: 0, maximum: 1}
+          f_resonator_GHz: {$ref: "#/$defs/positive", description: "readout resonator; kappa and chi as kappa/2pi, chi/2pi"}
+          kappa_MHz: {$ref: "#/$defs/positive", description: "readout resonator; kappa and chi as kappa/2pi, chi/2pi"}
+          chi_MHz: {type: number, description: "readout resonator; kappa and chi as kappa/2pi, chi/2pi"}
+          single_shot_fidelity: {type: number, exclusiveMinimum: 0, maximum: 1, description: "readout resonator; kappa and chi as kappa/2pi, chi/2pi"}
   drive:
     type: object
     additionalProperties: false
@@ -63,6 +63,7 @@ properties:
     propertyNames: {$ref: "#/$defs/name"}
     additionalProperties: {$ref: "#/$defs/transmon"}
   bias_points:
+    description: "Q_b bias points to simulate (keys of the device's `bias_points`)"
     type: object
     minProperties: 1
     patternProperties:
