@@ -93,28 +93,38 @@ def speed_limit_frame(optima: pd.DataFrame, deltas_MHz: dict[int, float]) -> pd.
     return pd.DataFrame(rows).sort_values(["theta", "bias_point", "envelope", "tg_ns"], ignore_index=True)
 
 
-def plot_speed_limit(data: pd.DataFrame, deltas_MHz: dict[int, float], floor: float = 1e-12):
+def plot_speed_limit(data: pd.DataFrame, deltas_MHz: dict[int, float], floor: float = 1e-7):
     """max_phi P2b against t_g: DRAG (dashed) and the optimised Wah-Wah (solid), per bias point.
 
-    Dotted verticals: the speed limit 2 pi / |delta| of each bias point. Values below
-    ``floor`` (numerically exact cancellations) are drawn at the floor.
+    Dotted verticals: the speed limit 2 pi / |delta| of each bias point. Wah-Wah values below
+    ``floor`` are exact cancellations to the optimiser's resolution (they scatter from 1e-8 to
+    1e-13 between neighbouring t_g, a floor and no trend): drawn as open triangles on the floor (offset per bias point),
+    with no line through them, the band below the floor shaded.
     """
-    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.4), sharey=True, layout="constrained")
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.6), sharey=True, layout="constrained")
     for ax, theta in zip(axes, THETA_LABELS):
         sel = data[data.theta == theta]
         for bias, group in sel.groupby("bias_point"):
             color = BIAS_COLORS.get(int(bias), "k")
             for env, ls in (("drag", "--"), ("wahwah", "-")):
                 g = group[group.envelope == env]
-                ax.semilogy(g.tg_ns, np.maximum(g.max_P2b, floor), ls, marker="o", ms=3, color=color,
+                above = g.max_P2b >= floor
+                ax.semilogy(g.tg_ns, g.max_P2b.where(above), ls, marker="o", ms=3, color=color,
                             label=f"bias {bias}, {'DRAG' if env == 'drag' else 'Wah-Wah'}")
+                below = g[~above]
+                if len(below):
+                    ax.semilogy(below.tg_ns + 0.3 * (int(bias) - 2), np.full(len(below), floor), ls="none", marker="v", ms=4, mfc="none",
+                                color=color)
             ax.axvline(1e3 / abs(deltas_MHz[int(bias)]), color=color, ls=":", lw=1)
+        ax.axhspan(floor / 30, floor, color="0.92", zorder=0)
         ax.set_xlabel(r"$t_g$ (ns)")
         ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
     axes[0].set_ylabel(r"$\max_\phi P_2^b$ after four $Q_a$ pulses")
-    axes[0].set_ylim(floor / 3, 3.0)
+    axes[0].set_ylim(floor / 30, 3.0)
     handles, labels = axes[0].get_legend_handles_labels()
+    handles += [plt.Line2D([], [], ls="none", marker="v", ms=4, mfc="none", color="0.3"),
+                plt.Line2D([], [], color="0.3", ls=":", lw=1)]
+    labels += [f"Wah-Wah below $10^{{{np.log10(floor):.0f}}}$: the optimiser's floor (shaded)", r"speed limit $2\pi/|\delta|$"]
     fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False,
                handlelength=3.5)
-    fig.suptitle(r"dotted: speed limit $2\pi/|\delta|$ of each bias point", fontsize=8)
     return fig
