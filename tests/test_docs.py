@@ -80,6 +80,7 @@ def toctree_entries(page: Path) -> list[str]:
         for line in block.splitlines():
             line = line.strip()
             if line and not line.startswith(":"):
+                line = re.sub(r"^.*<(.+)>$", r"\1", line)  # "Title <page>"
                 entries.append((page.parent.relative_to(DOCS) / line).as_posix().removeprefix("./"))
     return entries
 
