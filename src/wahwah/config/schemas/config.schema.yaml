@@ -20,6 +20,7 @@ properties:
     minItems: 1
     items: {$ref: "#/$defs/positive"}
   pulses:
+    description: "pulse shapes (Eqs. 1-2) and Table S3's pulse parameters"
     type: object
     additionalProperties: false
     required: [table]
@@ -35,26 +36,29 @@ properties:
           additionalProperties: false
           required: [bias_point, tg_ns, target, envelope, theta, beta_ns]
           properties:
-            bias_point: {type: integer}
-            tg_ns: {$ref: "#/$defs/positive"}
-            target: {type: string, enum: [qa, qb]}
-            envelope: {type: string, enum: [drag, wahwah]}
-            theta: {$ref: "#/$defs/theta"}
-            Am: {type: number, minimum: -1, maximum: 1, default: 0.0}
-            fm_MHz: {type: number, minimum: 0, default: 0.0}
-            beta_ns: {type: number}
+            bias_point: {type: integer, description: "bias point of the row (a key of the device's bias_points)"}
+            tg_ns: {$ref: "#/$defs/positive", description: "gate time t_g of the row"}
+            target: {type: string, enum: [qa, qb], description: "the transmon the pulse drives"}
+            envelope: {type: string, enum: [drag, wahwah], description: "drag (A_m = 0) or wahwah (modulated, Eq. 2)"}
+            theta: {$ref: "#/$defs/theta", description: "rotation angle"}
+            Am: {type: number, minimum: -1, maximum: 1, default: 0.0, description: "Wah-Wah modulation amplitude A_m (relative)"}
+            fm_MHz: {type: number, minimum: 0, default: 0.0, description: "Wah-Wah modulation frequency omega_m / 2pi"}
+            beta_ns: {type: number, description: "DRAG coefficient beta of Table S3"}
   calibration:
+    description: "the gate calibration of A_theta and beta"
     type: object
     additionalProperties: false
     properties:
       xtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, default: 1.0e-6, description: "convergence of A_theta / first estimate and of beta (ns)"}
   numerics:
+    description: "truncation and propagator step of every closed-system simulation"
     type: object
     additionalProperties: false
     properties:
       levels: {type: integer, minimum: 3, maximum: 8, default: 4, description: "levels per transmon (3 to 8); 3 is the paper's truncation"}
       dt_ns: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: "step of the 4th-order Magnus propagator"}
   stroboscopic:
+    description: "Figs. 2 and S2: populations during a train of Q_a pulses"
     type: object
     additionalProperties: false
     properties:
@@ -67,10 +71,11 @@ properties:
         type: object
         additionalProperties: false
         properties:
-          pi: {type: number, default: 237.0}
-          pi/2: {type: number, default: 319.0}
+          pi: {type: number, default: 237.0, description: "phase step phi of the pi train (Fig. 2)"}
+          pi/2: {type: number, default: 319.0, description: "phase step phi of the pi/2 train (Fig. S2)"}
       pulse_parameters: {type: string, enum: [paper, calibrated], default: paper, description: "`paper`: Table S3 beta, A_theta calibrated; `calibrated`: both calibrated"}
   decoherence:
+    description: "the open-system model (Table S2) and the coherence, virtual-Z and idling experiments"
     type: object
     additionalProperties: false
     default: {}
@@ -83,6 +88,7 @@ properties:
       quadrature_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4, description: "allowed error of the quasi-static dephasing factor up to `t_max_us`"}
       cache_dir: {type: string, default: results/superops/cache, description: "hash-keyed superoperator cache (`<key>.npz`)"}
       correlation_time_us:
+        description: "low-frequency noise per transmon: null quasi-static, a number a telegraph ensemble, fitted (Q_b) the RB stage's fit"
         type: object
         additionalProperties: false
         default: {}
@@ -91,6 +97,7 @@ properties:
           qb: {oneOf: [{type: "null"}, {$ref: "#/$defs/positive"}, {type: string, enum: [fitted]}], default: null, description: "low-frequency noise per transmon: `null` quasi-static (Gauss-Hermite), a number: telegraph ensemble with that correlation time; `fitted` (Q_b only): the tau_c the RB stage's noise fit gives (see \"Randomized benchmarking\")"}
       telegraph_states: {type: integer, minimum: 3, maximum: 80, default: 25, description: "members of a telegraph ensemble (fluctuators + 1)"}
       coherence:
+        description: "simulated Ramsey and echo experiments (Table S2)"
         type: object
         additionalProperties: false
         default: {}
@@ -101,6 +108,7 @@ properties:
           echo_span: {$ref: "#/$defs/positive", default: 3.0, description: "echo window in units of Table S2's T2echo"}
           fringes: {$ref: "#/$defs/positive", default: 6, description: "artificial-detuning periods across the Ramsey window"}
       virtual_z:
+        description: "induced spectator phases per pulse (virtual-Z calibration)"
         type: object
         additionalProperties: false
         default: {}
@@ -120,6 +128,7 @@ properties:
               - {type: number, exclusiveMinimum: 0}
             default: derived
           coupling_scan:
+            description: "scan of lambda_1 of the omega_01^b drive on Q_a"
             type: object
             additionalProperties: false
             default: {}
@@ -129,6 +138,7 @@ properties:
               points: {type: integer, minimum: 2, default: 10, description: "scan of that lambda_1 (lambda_2/lambda_1 kept); also the root-finding bracket"}
           optima_table: {type: [string, "null"], default: null, description: "table of optimised Wah-Wah pulses (the landscape stage); when set it becomes an input and adds `parameters: optimised` rows"}
       idling:
+        description: "true-idling simulation (figure idle_model)"
         type: object
         additionalProperties: false
         default: {}
@@ -170,6 +180,7 @@ properties:
         items: {type: string, enum: [paper, optimised]}
         default: [paper, optimised]
       standard:
+        description: "t_b scan of standard RB"
         type: object
         additionalProperties: false
         default: {}
@@ -178,6 +189,7 @@ properties:
           tb_step_ns: {$ref: "#/$defs/positive", default: 4.0, description: "t_b scan of standard RB"}
           points: {type: integer, minimum: 1, default: 12, description: "t_b scan of standard RB"}
       alternating:
+        description: "t_b scan of alternating RB"
         type: object
         additionalProperties: false
         default: {}
@@ -189,6 +201,7 @@ properties:
       bootstrap_resamples: {type: integer, minimum: 10, default: 200, description: "resamples of the sequences for the 95 % intervals"}
       extrapolation_points: {type: integer, minimum: 3, default: 10, description: "the linear EPS(t_s) fit uses the first this many t_s"}
       noise_fit:
+        description: "Q_b's noise correlation time fitted to its standard-RB baseline (figure rb_noise)"
         type: object
         additionalProperties: false
         default: {}
@@ -240,12 +253,14 @@ properties:
           enabled: {type: boolean, default: false, description: "true: rule all builds the full study too (the smoke config does)"}
           repeats: {type: integer, minimum: 2, default: 200, description: "the target `protocol` (add `corrected` for the proper Pauli set: twice the time)"}
           pauli_sets:
+            description: "the target `protocol` (add `corrected` for the proper Pauli set: twice the time)"
             type: array
             minItems: 1
             uniqueItems: true
             items: {type: string, enum: [experiment, corrected]}
             default: [experiment]
           shots:
+            description: "the target `protocol` (add `corrected` for the proper Pauli set: twice the time)"
             type: array
             minItems: 1
             uniqueItems: true
@@ -374,6 +389,7 @@ properties:
             default: [full, no_noise, exact_virtual_z, no_qb_frequency_noise, no_qb_white_dephasing,
                       no_qb_relaxation]
   landscape:
+    description: "Fig. S3's leakage landscapes and the Wah-Wah optimiser"
     type: object
     additionalProperties: false
     default: {}
@@ -430,9 +446,9 @@ properties:
         default: {}
         description: delta / 2pi = f12_b - f01_a, min, min + step, ... <= max
         properties:
-          min: {type: number, default: -150.0}
-          max: {type: number, default: 150.0}
-          step: {$ref: "#/$defs/positive", default: 10.0}
+          min: {type: number, default: -150.0, description: "the delta grid"}
+          max: {type: number, default: 150.0, description: "the delta grid"}
+          step: {$ref: "#/$defs/positive", default: 10.0, description: "the delta grid"}
       bias_point_deltas: {type: boolean, default: true, description: add the delta of every bias point of the device file}
       tg_ns:
         type: object
@@ -440,34 +456,35 @@ properties:
         default: {}
         description: gate times min, min + step, ... <= max
         properties:
-          min: {$ref: "#/$defs/positive", default: 8.0}
-          max: {$ref: "#/$defs/positive", default: 32.0}
-          step: {$ref: "#/$defs/positive", default: 0.5}
+          min: {$ref: "#/$defs/positive", default: 8.0, description: "the t_g grid"}
+          max: {$ref: "#/$defs/positive", default: 32.0, description: "the t_g grid"}
+          step: {$ref: "#/$defs/positive", default: 0.5, description: "the t_g grid"}
       thetas:
+        description: "rotation angles"
         type: array
         minItems: 1
         uniqueItems: true
         items: {$ref: "#/$defs/theta"}
         default: [pi, pi/2]
-      max_P2b: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
-      max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3}
-      search: {type: string, enum: [bisect, scan, full], default: bisect}
-      chunks: {type: integer, minimum: 1, default: 2}
-      operating_tg_ns: {$ref: "#/$defs/positive", default: 16.0}
+      max_P2b: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3, description: "the thresholds"}
+      max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3, description: "the thresholds"}
+      search: {type: string, enum: [bisect, scan, full], default: bisect, description: "Wah-Wah along t_g: `bisect`, `scan` (upward, stop at the first that meets), `full` (every t_g)"}
+      chunks: {type: integer, minimum: 1, default: 2, description: "jobs over delta (chunk k takes every chunks-th delta: cheap and dear ones mixed)"}
+      operating_tg_ns: {$ref: "#/$defs/positive", default: 16.0, description: "the paper's operating point, marked on the figure"}
       landscape:
         type: object
         additionalProperties: false
         default: {}
         description: coarse (A_m, f_m) grid and optimiser budget of the Wah-Wah search
         properties:
-          Am_min: {type: number, minimum: -1, maximum: 0, default: -1.0}
-          Am_max: {type: number, minimum: 0, maximum: 1, default: 1.0}
-          n_Am: {type: integer, minimum: 3, default: 11}
-          fm_min_MHz: {type: number, minimum: 0, default: 0.0}
-          fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 150.0}
-          n_fm: {type: integer, minimum: 2, default: 11}
-          optimiser_starts: {type: integer, minimum: 1, default: 1}
-          optimiser_max_evals: {type: integer, minimum: 10, default: 60}
+          Am_min: {type: number, minimum: -1, maximum: 0, default: -1.0, description: "coarse Wah-Wah grid"}
+          Am_max: {type: number, minimum: 0, maximum: 1, default: 1.0, description: "coarse Wah-Wah grid"}
+          n_Am: {type: integer, minimum: 3, default: 11, description: "coarse Wah-Wah grid"}
+          fm_min_MHz: {type: number, minimum: 0, default: 0.0, description: "coarse Wah-Wah grid"}
+          fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 150.0, description: "coarse Wah-Wah grid"}
+          n_fm: {type: integer, minimum: 2, default: 11, description: "coarse Wah-Wah grid"}
+          optimiser_starts: {type: integer, minimum: 1, default: 1, description: "Nelder-Mead from the deepest allowed valleys (the landscape's `optimise`)"}
+          optimiser_max_evals: {type: integer, minimum: 10, default: 60, description: "Nelder-Mead from the deepest allowed valleys (the landscape's `optimise`)"}
   beyond:
     type: object
     additionalProperties: false
@@ -586,7 +603,7 @@ properties:
           additionalProperties: false
           required: [name, width]
           properties:
-            name: {type: string}
+            name: {type: string, description: "a fitted parameter (lambda1_b, lambda2_b, lambda2_a, lambda1_qb_drive_on_qa, lambda2_qb_drive_on_qb, delta_offset_MHz)"}
             width: {$ref: "#/$defs/positive", description: 1-sd prior width in the parameter's unit}
       observations:
         description: "`{name, value, sigma, source}`: training data (names of `wahwah.experiments.observables.OBSERVABLES`); RB and QPT names are refused (held out)"
@@ -597,11 +614,12 @@ properties:
           additionalProperties: false
           required: [name, value, sigma, source]
           properties:
-            name: {type: string}
-            value: {type: number}
+            name: {type: string, description: "an observable of wahwah.experiments.observables.OBSERVABLES (RB and QPT names are refused: held out)"}
+            value: {type: number, description: "the measured value, in the observable's unit"}
             sigma: {$ref: "#/$defs/positive", description: 1-sd uncertainty in the observable's unit}
-            source: {type: string}
+            source: {type: string, description: "where the value comes from in the paper"}
       fit:
+        description: "global Sobol stage, local least squares, importance check of the Laplace posterior"
         type: object
         additionalProperties: false
         default: {}
@@ -613,6 +631,7 @@ properties:
           seed: {type: integer, default: 2013, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
           importance_draws: {type: integer, minimum: 2, default: 32, description: "global Sobol stage over +-box prior widths, local least squares from the best distinct starts, importance check of the Laplace posterior"}
       profile:
+        description: "the likelihood profile along one parameter"
         type: object
         additionalProperties: false
         default: {}
@@ -622,6 +641,7 @@ properties:
           span: {$ref: "#/$defs/positive", default: 2.5, description: profile over centre +- span prior widths}
           max_nfev: {type: integer, minimum: 1, default: 5, description: "likelihood profile (the others re-fitted) over centre +- span widths, plus the posterior mean +- 1, 2 sd"}
       predictive:
+        description: "posterior-predictive RB and QPT (the held-out numbers)"
         type: object
         additionalProperties: false
         default: {}
@@ -697,6 +717,7 @@ properties:
           max_gate_error: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3, description: "cap on the drive's own gate error (up to a virtual Z) of every Wah-Wah design; the recommended design is the one of least max over spectators of max_phi P2 among those within it"}
       # --- simultaneous gates and simultaneous RB (experiments/simultaneous.py) ---
       simultaneous:
+        description: "simultaneous pi and pi/2 on a pair and simultaneous RB"
         type: object
         additionalProperties: false
         default: {}

@@ -12,6 +12,7 @@ $defs:
       f01_GHz: {$ref: "#/$defs/positive", description: "0-1 transition frequency"}
       anharmonicity_MHz: {type: number, exclusiveMaximum: 0, description: "f12 - f01 (negative)"}
       coherence:
+        description: "Table S2: T1 (1->0), T1 (2->1), T2 Ramsey and echo"
         type: object
         additionalProperties: false
         required: [T1_us, T1_21_us, T2_ramsey_us, T2_echo_us]
@@ -21,6 +22,7 @@ $defs:
           T2_ramsey_us: {$ref: "#/$defs/positive", description: "Table S2; T2 <= 2 T1 is enforced"}
           T2_echo_us: {$ref: "#/$defs/positive", description: "Table S2; T2 <= 2 T1 is enforced"}
       rabi_ratio:
+        description: "Rabi frequency of equal-amplitude resonant drives, relative to Q_a 0-1"
         type: object
         additionalProperties: false
         required: ["01", "12"]
@@ -28,6 +30,7 @@ $defs:
           "01": {$ref: "#/$defs/positive", description: "Rabi frequency of equal-amplitude resonant drives, relative to Q_a 0-1"}
           "12": {$ref: "#/$defs/positive", description: "Rabi frequency of equal-amplitude resonant drives, relative to Q_a 0-1"}
       readout:
+        description: "readout resonator and single-shot fidelity"
         type: object
         additionalProperties: false
         properties:
@@ -54,8 +57,8 @@ $defs:
     pattern: "^[A-Za-z][A-Za-z0-9_]*$"
 
 properties:
-  name: {type: string}
-  description: {type: string}
+  name: {type: string, description: "the device's name (printed, and in the sidecars)"}
+  description: {type: string, description: "free text"}
   transmons:
     type: object
     description: two or more transmons on one feedline, by name (a letter, then letters, digits, _)
