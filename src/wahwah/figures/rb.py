@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from wahwah.analysis.rb import MODELS
 from wahwah.analysis.rb_tables import select_case
 from wahwah.figures.style import fill_key, panel_letter, typeset
 
@@ -140,31 +141,54 @@ def decay_frame(decays: pd.DataFrame, tg_ns: float, pauli_set: str) -> pd.DataFr
     return pd.concat(rows, ignore_index=True)
 
 
+MIN_AMPLITUDE = 1e-2  # a decay amplitude B or C below 1 % of the signal is not resolved by the data
+A_TOL = 1e-3  # an asymptote this close to a bound of its model is pinned there
+
+
+def fit_failed(r: pd.Series) -> bool:
+    """Whether an RB fit (a row of the EPS table) failed: non-finite, A pinned at a bound, or an unresolved
+    decay amplitude (see :data:`MIN_AMPLITUDE`, :data:`A_TOL`)."""
+    model = MODELS[r.model]
+    if not np.isfinite([r.eps, r.A]).all():
+        return True
+    lo, hi = model.lower[model.params.index("A")], model.upper[model.params.index("A")]
+    if not lo + A_TOL < r.A < hi - A_TOL:
+        return True
+    return any(p in ("B", "C") and not r[p] > MIN_AMPLITUDE for p in model.params)
+
+
 def plot_decays(decays: pd.DataFrame, eps: pd.DataFrame):
-    """F-bar(N) with the standard, leakage and amplitude-free fits; A = 1/3 marked."""
-    fig, axes = plt.subplots(1, len(DECAY_CASES), figsize=(11, 3.3), sharey=True)
+    """F-bar(N) with the converged fits (failed ones counted in the title, see :func:`fit_failed`); A = 1/3 marked."""
+    fig, axes = plt.subplots(1, len(DECAY_CASES), figsize=(11, 3.9), sharey=True)
     styles = {"standard": ("--", "#1f77b4"), "leakage": ("-.", "#d62728"),
               "standard_spam": (":", "#2ca02c"), "leakage_spam": (":", "#9467bd")}
     for ax, (target, spec) in zip(axes, DECAY_CASES):
         d = _select(decays, target, spec)
-        ax.errorbar(d.n_pi2, d.fidelity_mean, yerr=d.fidelity_sem, ls="none", marker="o", ms=2.5, color="k", lw=0.6)
+        ax.errorbar(d.n_pi2, d.fidelity_mean, yerr=d.fidelity_sem, ls="none", marker="o", ms=2.5, color="k", lw=0.6,
+                    label="simulated mean (± s.e.m.)")
         fits = eps[(eps.target == target) & (eps["mode"] == spec[0]) & (eps.other_envelope == spec[2])
                    & np.isclose(eps.ts_ns, d.ts_ns.iloc[0]) & np.isclose(eps.tg_ns, d.tg_ns.iloc[0])
                    & (eps.pauli_set == d.pauli_set.iloc[0])]
         if spec[3]:
             fits = fits[fits.other_parameters == spec[3]]
         n = np.linspace(0, d.n_pi2.max(), 200)
+        failed = [typeset(r.model) for _, r in fits.iterrows() if fit_failed(r)]
         for _, r in fits.iterrows():
+            if fit_failed(r):
+                continue
             ls, color = styles[r.model]
             curve = r.B * np.exp(-r.alpha * n) + np.nan_to_num(r.C) * np.exp(-np.nan_to_num(r.gamma) * n) + r.A
             ax.plot(n, curve, ls=ls, color=color, lw=1.6 if r.selected else 0.9,
-                    label=f"{r.model}: EPS {100 * r.eps:.2f} %, A {r.A:.2f}" + (" (used)" if r.selected else ""))
-        ax.axhline(1 / 3, color="0.6", lw=0.6, ls=":")
+                    label=f"{typeset(r.model)}: EPS {100 * r.eps:.2f} %, $A$ = {r.A:.2f}"
+                    + (" (used)" if r.selected else ""))
+        ax.axhline(1 / 3, color="0.6", lw=0.6, ls=":", label="$A = 1/3$")
         ax.set_title(f"{NAMES[target]}, {spec[0]}" + (f", $Q_a$ {ENVELOPES[spec[2]]}" if spec[2] != "none" else "")
-                     + f", $t_s$ = {d.ts_ns.iloc[0]:g} ns", fontsize=8)
-        ax.set_xlabel(r"$N_{\pi/2}$")
-        ax.legend(frameon=False, fontsize=5.5)
-    axes[0].set_ylabel(r"$\overline{\mathcal{F}}$")
+                     + f", $t_s$ = {d.ts_ns.iloc[0]:g} ns\n" + (f"{len(failed)} of {len(fits)} fits failed, not shown"
+                                                              if failed else f"all {len(fits)} fits converged"),
+                     fontsize=7.5)
+        ax.set_xlabel(r"number of $\pi/2$ pulses $N_{\pi/2}$")
+        ax.legend(frameon=False, fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.22))
+    axes[0].set_ylabel(r"sequence fidelity $\overline{\mathcal{F}}$")
     fig.tight_layout()
     return fig
 
