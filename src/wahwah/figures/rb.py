@@ -197,35 +197,46 @@ VARIANTS = {"full": ("full model", "#1f77b4"), "coherent": ("decoherence off (co
             "decoherence_limit": ("ideal gates + decoherence (limit)", "#2ca02c")}
 
 
+def _pulse_name(envelope: str, parameters: str) -> str:
+    return typeset(envelope) + ("" if envelope == "drag" else f" ({typeset(parameters)})")
+
+
 def budget_label(r: pd.Series) -> str:
-    """A short name of a budget row's case."""
-    mine = r.target_envelope + ("" if r.target_envelope == "drag" else f" ({r.target_parameters})")
+    """A short typeset name of a budget row's case."""
+    mine = f"{NAMES[r.target]} {_pulse_name(r.target_envelope, r.target_parameters)}"
     if r["mode"] == "standard":
-        return f"{NAMES[r.target]} {mine}"
-    other = r.other_envelope + ("" if r.other_envelope == "drag" else f" ({r.other_parameters})")
-    return f"{NAMES[r.target]} {mine}, alt. {other}"
+        return mine
+    other = NAMES["qa" if r.target == "qb" else "qb"]
+    return f"{mine}, alternating with {other} {_pulse_name(r.other_envelope, r.other_parameters)}"
 
 
 def plot_budget(budget: pd.DataFrame):
-    """EPS per case for the three variants (bars), at each case's shortest t_s."""
+    """EPS per case (rows) for the three variants (bars, 95 % bootstrap intervals), at each case's shortest t_s."""
     cases = budget.drop_duplicates(["target", "mode", "target_envelope", "target_parameters", "other_envelope",
                                     "other_parameters"])
-    fig, ax = plt.subplots(figsize=(9, 3.6))
-    x = np.arange(len(cases))
+    fig, ax = plt.subplots(figsize=(7.5, 0.42 * len(cases) + 1.4))
+    y = np.arange(len(cases))
     for j, (variant, (label, color)) in enumerate(VARIANTS.items()):
-        vals = []
+        vals, lows, highs = [], [], []
         for _, c in cases.iterrows():
             sel = budget[(budget.target == c.target) & (budget["mode"] == c["mode"])
                          & (budget.target_envelope == c.target_envelope) & (budget.target_parameters == c.target_parameters)
                          & (budget.other_envelope == c.other_envelope) & (budget.other_parameters == c.other_parameters)
                          & (budget.variant == variant)]
-            vals.append(100 * sel.eps.iloc[0] if len(sel) else np.nan)
-        ax.bar(x + (j - 1) * 0.27, vals, width=0.27, color=color, label=label)
-    ax.set_xticks(x, [f"{budget_label(c)}\n$t_s$ = {c.ts_ns:g} ns" for _, c in cases.iterrows()], fontsize=6,
-                  rotation=20, ha="right")
-    ax.set_ylabel("error per step (%)")
-    ax.set_yscale("log")
-    ax.legend(frameon=False, fontsize=7)
+            r = sel.iloc[0] if len(sel) else pd.Series({"eps": np.nan, "eps_ci_low": np.nan, "eps_ci_high": np.nan})
+            vals.append(100 * r.eps)
+            lows.append(100 * r.eps_ci_low)
+            highs.append(100 * r.eps_ci_high)
+        vals, lows, highs = map(np.asarray, (vals, lows, highs))
+        err = np.vstack([vals - lows, highs - vals]).clip(min=0)
+        ax.barh(y + (j - 1) * 0.27, vals, height=0.27, color=color, label=label, xerr=err,
+                error_kw={"lw": 0.7, "capsize": 1.5, "ecolor": "0.2"})
+    ax.errorbar([], [], xerr=[], ls="none", color="0.2", lw=0.7, capsize=1.5, label="95 % bootstrap interval")
+    ax.set_yticks(y, [f"{budget_label(c)}, $t_s$ = {c.ts_ns:g} ns" for _, c in cases.iterrows()], fontsize=6.5)
+    ax.invert_yaxis()
+    ax.set_xlabel("error per step (%)")
+    ax.set_xscale("log")
+    ax.legend(frameon=False, fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2)
     fig.tight_layout()
     return fig
 
