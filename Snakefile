@@ -18,6 +18,7 @@ include: "workflow/rules/protocol.smk"
 include: "workflow/rules/readout.smk"
 include: "workflow/rules/qpt.smk"
 include: "workflow/rules/anatomy.smk"
+include: "workflow/rules/qpt_distribution.smk"
 # The inference stage fits the supplement's model; with `model: calibrated` every stage runs on its
 # output instead, so its rules are left out (nothing may rebuild the device the other stages read).
 if RUN["model"] == "supplement":

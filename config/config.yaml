@@ -160,7 +160,15 @@ qpt:                            # process tomography of idling Q_b, Figs. 4 and 
   budget:                       # error budget of the QPT shortfall to true idling (config/README.md, "QPT budget")
     gate_times_ns: [16]         # t_g of the budget (each in qpt.gate_times_ns); about 3 s each
     t_idle_us: [0.1, 0.25, 0.5, 1.0]
-    variants: [full, no_noise, exact_virtual_z, no_qb_frequency_noise, no_qb_white_dephasing, no_qb_relaxation]
+    variants: [full, no_noise, exact_virtual_z, no_qb_frequency_noise, no_qb_white_dephasing, no_qb_relaxation,
+               qb_level2_flux_dispersion, one_over_f_amplitude_low, one_over_f_amplitude_high]
+    level2_flux_dispersion: device   # kappa = d(anharmonicity)/d(f01) of Q_b; device: slope over the bias points (+0.029)
+  distribution:                 # issue 19 §4 (target protocol): the QPT experiment repeated with fresh seeds
+    repeats: 12                 # fresh Q_a sequences and shot noise each (about 8 s CPU per repeat and Q_a scenario)
+    tg_ns: 16                   # t_g of the Q_a RB pulses (one of qpt.gate_times_ns)
+    t_idle_us: null             # null: qpt.t_idle_us
+    seed: 1904
+    batch: 2                    # repeats simulated at once (about 160 MB each)
 
 readout:                        # dispersive readout, beta calibration, 1-2 pulses, tune-up (config/README.md, "Readout")
   tg_ns: 16                     # t_g of the preparation and tune-up pulses (one of gate_times_ns); at rb.bias_point

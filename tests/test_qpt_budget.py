@@ -6,7 +6,7 @@ import pytest
 
 from wahwah.analysis.qpt_budget import budget_table, components
 from wahwah.control.gateset import gate_from_row
-from wahwah.experiments.qpt_budget import (budget_channels, exact_spectator_phase, phase_sensitivity_ns,
+from wahwah.experiments.qpt_budget import (VARIANTS, budget_channels, exact_spectator_phase, phase_sensitivity_ns,
                                            variant_system)
 from wahwah.experiments.rb_sequences import draw_sequences
 from wahwah.experiments.virtualz import with_coupling
@@ -50,8 +50,7 @@ def drag_budget(small_system, pulses):
 
 def test_true_idling_has_no_shortfall_and_is_the_identity_without_noise(drag_budget):
     idle = drag_budget[drag_budget.scenario == "true_idle"]
-    assert set(idle.variant) == {"full", "no_noise", "exact_virtual_z", "no_qb_frequency_noise",
-                                 "no_qb_white_dephasing", "no_qb_relaxation"}
+    assert set(idle.variant) == set(VARIANTS)
     np.testing.assert_allclose(idle.shortfall, 0.0, atol=1e-12)
     clean = idle[idle.variant == "no_noise"]
     np.testing.assert_allclose(clean.F_gate, 1.0, atol=1e-9)

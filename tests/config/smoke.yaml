@@ -43,6 +43,7 @@ qpt:                            # reduced tomography: 4 sequences, 3 idle times
   wahwah_parameters: [optimised]
   heatmap_t_idle_us: 0.2
   budget: {t_idle_us: [0.2, 0.4]}
+  distribution: {repeats: 2}    # issue 19 §4: two repeats of the 4-sequence tomography
 readout:                        # the readout stage is cheap (seconds); fewer shots exercise the key
   shots: 2000
 inference:                      # reduced fit, profile and predictive ensemble

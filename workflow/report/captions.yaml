@@ -373,3 +373,5 @@ tables:  # name -> what the table holds (a few words)
   chip_simultaneous_rb: "EPS of standard, alternating and simultaneous RB of the pair"
   chip_simultaneous_rb_decays: "mean decays of the chip's RB protocols"
   alt_drag_anatomy: "the alternating-DRAG error of Q_b split into its parts, one row per number"
+  qpt_distribution: "QPT repeated with fresh seeds: F_gate and its difference to true idling per repeat, t_i, estimator"
+  qpt_distribution_summary: "the difference's distribution per scenario: median, 2.5/97.5 %, percentile of zero, null"

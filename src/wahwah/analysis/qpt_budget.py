@@ -55,9 +55,15 @@ COMPONENTS = {"coherent (no noise)": "no_noise", "compensation error": "exact_vi
               "Q_b relaxation": "no_qb_relaxation"}
 
 
+# change -> the variant that changes a part within what the data allow: its shortfall minus the full model's
+CHANGES = {"|2b> own flux dispersion": "qb_level2_flux_dispersion", "1/f amplitude, low end": "one_over_f_amplitude_low",
+           "1/f amplitude, high end": "one_over_f_amplitude_high"}
+
+
 def components(table: pd.DataFrame) -> pd.DataFrame:
     """Per (t_g, scenario, parameters, t_i): the full shortfall, the no-noise shortfall (coherent error),
-    the leakage share (P_leak rise) and, for each other variant, what switching its part off removes."""
+    the leakage share (P_leak rise), for each variant of ``COMPONENTS`` what switching its part off removes,
+    and for each of ``CHANGES`` how much the shortfall grows (positive) when its part is changed."""
     keys = ["tg_ns", "scenario", "parameters", "t_idle_us"]
     wide = table[table.scenario != "true_idle"].pivot_table(index=keys, columns="variant", values="shortfall")
     leak = table[(table.scenario != "true_idle") & (table.variant == "full")].set_index(keys).leakage_shortfall
@@ -68,5 +74,8 @@ def components(table: pd.DataFrame) -> pd.DataFrame:
             if variant not in r:
                 continue
             base[name] = r[variant] if variant == "no_noise" else r["full"] - r[variant]
+        for name, variant in CHANGES.items():
+            if variant in r:
+                base[name] = r[variant] - r["full"]
         rows.append(base)
     return pd.DataFrame(rows)

@@ -173,6 +173,13 @@ def check_qpt(cfg: dict, fail) -> None:
                  f"{cfg['decoherence']['t_max_us']} us with the preparation slot")
     if "full" not in budget["variants"]:
         fail(["qpt", "budget", "variants"], "must contain full (the model every other variant is compared with)")
+    dist = qpt["distribution"]
+    if float(dist["tg_ns"]) not in [float(t) for t in qpt["gate_times_ns"]]:
+        fail(["qpt", "distribution", "tg_ns"], f"{dist['tg_ns']} is not one of qpt.gate_times_ns {qpt['gate_times_ns']}")
+    for i, t in enumerate(dist["t_idle_us"] or []):
+        if 1e3 * t + 3 * float(dist["tg_ns"]) > 1e3 * cfg["decoherence"]["t_max_us"]:
+            fail(["qpt", "distribution", "t_idle_us", i], f"{t} us: with its pulses the sequence outlasts "
+                 f"decoherence.t_max_us = {cfg['decoherence']['t_max_us']} us")
 
 
 def check_chip(cfg: dict, fail) -> dict:

@@ -325,3 +325,25 @@ def with_sampling(rows: pd.DataFrame, summary: pd.DataFrame, main_tg: float) -> 
             out.loc[hit, "sampling_percentile"] = pct
             out.loc[hit, "sampling_verdict"] = "consistent" if 2.5 <= pct <= 97.5 else "inconsistent"
     return out
+
+
+# QPT rows judged also by the sampling distribution of the paper's comparison (issue 19, §4).
+QPT_SAMPLING_ROWS = "max |F_gate(Qa Wah-Wah RB, {params}) - F_gate(true idle)|, tg = {tg} ns"
+
+
+def with_qpt_sampling(rows: pd.DataFrame, summary: pd.DataFrame, tg_ns: float) -> pd.DataFrame:
+    """QPT scorecard rows with ``sampling_percentile``: where the paper's "indistinguishable" (dF = 0) falls in the
+    distribution, over repeats of the protocol, of the paper's estimator's F_gate(Wah-Wah) - F_gate(true idle)
+    averaged over the idle grid (qpt_distribution_summary.csv, t_idle_us = -1), and ``sampling_verdict``:
+    consistent when inside the central 95 %, else inconsistent. Rows of other t_g are left as they are."""
+    out = rows.copy()
+    for col, empty in (("sampling_percentile", np.nan), ("sampling_verdict", "")):
+        if col not in out:
+            out[col] = empty
+    grid = summary[(summary.estimator == "lsq") & (summary.t_idle_us < 0) & (summary.scenario == "wahwah_rb")]
+    for _, r in grid.iterrows():
+        hit = out.quantity == QPT_SAMPLING_ROWS.format(params=r.parameters, tg=f"{tg_ns:g}")
+        if hit.any():
+            out.loc[hit, "sampling_percentile"] = float(r.sampling_percentile)
+            out.loc[hit, "sampling_verdict"] = "consistent" if 2.5 <= r.sampling_percentile <= 97.5 else "inconsistent"
+    return out

@@ -380,14 +380,44 @@ properties:
             items: {type: number, exclusiveMinimum: 0}
             default: [0.1, 0.25, 0.5, 1.0]
           variants:
-            description: "`full`, `no_noise`, `exact_virtual_z`, `no_qb_frequency_noise`, `no_qb_white_dephasing`, `no_qb_relaxation` (must contain `full`)"
             type: array
             minItems: 1
             uniqueItems: true
+            description: >-
+              parts of the model switched off or changed, each run for true idling and every Q_a scenario
+              (experiments/qpt_budget.py): full, no_noise, exact_virtual_z, no_qb_frequency_noise,
+              no_qb_white_dephasing, no_qb_relaxation; qb_level2_flux_dispersion (|2b> moves by
+              2 + kappa times Q_b's f01 excursion, kappa = level2_flux_dispersion); one_over_f_amplitude_low and
+              _high (Q_b's 1/f amplitude at the two ends that reproduce Table S2's T1, T2Ramsey and T2echo:
+              quasi-static, and the correlation time with no white dephasing). Must contain full
             items: {type: string, enum: [full, no_noise, exact_virtual_z, no_qb_frequency_noise,
-                                         no_qb_white_dephasing, no_qb_relaxation]}
+                                         no_qb_white_dephasing, no_qb_relaxation, qb_level2_flux_dispersion,
+                                         one_over_f_amplitude_low, one_over_f_amplitude_high]}
             default: [full, no_noise, exact_virtual_z, no_qb_frequency_noise, no_qb_white_dephasing,
-                      no_qb_relaxation]
+                      no_qb_relaxation, qb_level2_flux_dispersion, one_over_f_amplitude_low,
+                      one_over_f_amplitude_high]
+          level2_flux_dispersion:
+            oneOf: [{type: string, enum: [device]}, {type: number, minimum: -1, maximum: 1}]
+            default: device
+            description: >-
+              kappa = d(anharmonicity)/d(f01) of Q_b (MHz per MHz) for the variant qb_level2_flux_dispersion;
+              device: the least-squares slope over the device file's bias points (Table S1: +0.029)
+      distribution:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          issue 19 §4, target protocol: the whole QPT experiment (true idling, Q_a DRAG and Wah-Wah RB) repeated
+          with fresh Q_a sequences and fresh shot noise; the distribution of F_gate - F_gate(true idle)
+        properties:
+          repeats: {type: integer, minimum: 2, default: 12, description: "repeats of the virtual experiment (about 8 s CPU each per Q_a scenario on the default config)"}
+          tg_ns: {$ref: "#/$defs/positive", default: 16, description: "t_g of the Q_a RB pulses (one of qpt.gate_times_ns)"}
+          t_idle_us:
+            oneOf: [{type: "null"}, {type: array, minItems: 1, items: {type: number, minimum: 0}}]
+            default: null
+            description: "idle grid (us); null: qpt.t_idle_us"
+          seed: {type: integer, minimum: 0, default: 1904, description: "seeds every repeat's Q_a sequences and shot noise (numpy SeedSequence)"}
+          batch: {type: integer, minimum: 1, default: 2, description: "repeats simulated at once (memory: about 160 MB each on the default config)"}
   landscape:
     description: "Fig. S3's leakage landscapes and the Wah-Wah optimiser"
     type: object
