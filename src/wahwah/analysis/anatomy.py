@@ -426,4 +426,9 @@ def anatomy(system: OpenSystem, table, case, pauli_set: str, tg_ns: float, tb_ns
     if exact is not None:
         curves += [{"curve": "exact", "sequence": -1, "n_pi2": int(x), "fidelity": float(a), "P2": float(b)}
                    for x, a, b in zip(exact["n_pi2"], exact["fidelity"], exact["P2"])]
+        at = np.interp(n, exact["n_pi2"], exact["fidelity"])
+        z = (f.mean(axis=0) - at) / np.maximum(f.std(axis=0, ddof=1) / np.sqrt(len(f)), 1e-12)
+        rows += _rows("sequences", [
+            {"quantity": "mean_minus_exact_max", "value": float(np.abs(f.mean(axis=0) - at).max())},
+            {"quantity": "mean_minus_exact_max_z", "value": float(np.abs(z[1:]).max())}])  # N = 0: no spread
     return rows, curves
