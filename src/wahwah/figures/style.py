@@ -88,11 +88,15 @@ def _texts(fig) -> list[tuple[str, Text]]:
         out += [(name, t) for t in (ax.title, ax._left_title, ax._right_title, ax.xaxis.label, ax.yaxis.label)]
         out += [(name, t) for t in ax.texts]
         for axis, lim in ((ax.xaxis, ax.get_xbound()), (ax.yaxis, ax.get_ybound())):
-            lo, hi = min(lim), max(lim)
-            span = 1e-9 * max(abs(lo), abs(hi), 1e-300)
+            scale = axis.get_transform()  # compare in the axis' scale (log axes: decades)
+            lo, hi = sorted(scale.transform(np.asarray(lim, float)))
+            span = 1e-9 * (hi - lo)
             for tick in axis.get_major_ticks() + axis.get_minor_ticks():
                 loc = tick.get_loc()
-                if loc is None or not lo - span <= loc <= hi + span:
+                if loc is None:
+                    continue
+                where = float(scale.transform(np.array([loc], float))[0])
+                if not (np.isfinite(where) and lo - span <= where <= hi + span):
                     continue
                 out += [(name, t) for t in (tick.label1, tick.label2) if t.get_visible()]
     return [(o, t) for o, t in out if t.get_visible() and t.get_text().strip()]
