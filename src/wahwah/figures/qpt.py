@@ -99,16 +99,30 @@ def plot_ptm(sel: pd.DataFrame):
     return fig
 
 
+VARIANT_LABELS = {"full": "full model", "no_noise": "no noise (coherent errors only)",
+                  "exact_virtual_z": "exact virtual-Z compensation", "no_qb_frequency_noise": "no $Q_b$ 1/f noise",
+                  "no_qb_white_dephasing": "no $Q_b$ white dephasing", "no_qb_relaxation": "no $Q_b$ relaxation",
+                  "qb_level2_flux_dispersion": r"$|2_b\rangle$'s own flux dispersion",
+                  "one_over_f_amplitude_low": "$Q_b$ 1/f amplitude: low end of Table S2",
+                  "one_over_f_amplitude_high": "$Q_b$ 1/f amplitude: high end of Table S2"}
+LEAK_FLOOR = 1e-12  # leakage below this (none, by construction in the noise-free variants) is drawn as a zero bar
+
+
 def plot_budget(budget: pd.DataFrame):
     """QPT budget at the shortest t_g: per Q_a scenario (columns) the F_gate shortfall to true idling under each
-    variant (top, bars per t_i) and the Q_b leakage per Q_a pulse (bottom, log scale)."""
+    variant (rows of the top panels, bars per t_i) and the Q_b leakage per Q_a pulse (bottom, log scale).
+
+    The budget is the engine's exact process averaged over the Q_a sequences: it has no sampling interval.
+    """
     tg = budget.tg_ns.min()
     at = budget[np.isclose(budget.tg_ns, tg) & (budget.scenario != "true_idle")]
     cases = at.drop_duplicates(["scenario", "parameters"])[["scenario", "parameters"]].values.tolist()
     variants = list(dict.fromkeys(at.variant))
     times = sorted(at.t_idle_us.unique())
-    fig, axes = plt.subplots(2, len(cases), figsize=(3.6 * len(cases), 5.6), squeeze=False, sharex=True)
-    x = np.arange(len(variants))
+    height = 0.25 * len(variants) * max(1, len(times) / 3) + 0.8
+    fig, axes = plt.subplots(2, len(cases), figsize=(2.6 * len(cases) + 2.6, 2 * height + 1.0), squeeze=False,
+                             sharey=True)
+    y = np.arange(len(variants))
     width = 0.8 / len(times)
     shades = plt.cm.viridis(np.linspace(0.15, 0.85, len(times)))
     for j, (scenario, params) in enumerate(cases):
@@ -116,15 +130,21 @@ def plot_budget(budget: pd.DataFrame):
         for k, t in enumerate(times):
             sel = grp[np.isclose(grp.t_idle_us, t)].set_index("variant").reindex(variants)
             off = (k - (len(times) - 1) / 2) * width
-            axes[0, j].bar(x + off, sel.shortfall, width=width, color=shades[k], label=f"$t_i$ = {t:g} $\\mu$s")
-            axes[1, j].bar(x + off, sel.P_leak_per_qa_pulse.clip(lower=1e-12), width=width, color=shades[k])
-        axes[0, j].axhline(0, color="0.3", lw=0.6)
-        axes[0, j].set_title(_style(scenario, params)[0], fontsize=8, loc="left")
-        axes[1, j].set_yscale("log")
-        axes[1, j].set_xticks(x, [v.replace("_", " ") for v in variants], rotation=35, ha="right", fontsize=6)
-    axes[0, 0].set_ylabel(r"$F_\mathrm{gate}$ shortfall to true idling")
-    axes[1, 0].set_ylabel(r"$Q_b$ leakage $P_\mathrm{leak}$ per $Q_a$ pulse")
-    axes[0, 0].legend(frameon=False, fontsize=6)
-    fig.suptitle(f"$t_g$ = {tg:g} ns, exact process (no readout)", fontsize=8)
+            axes[0, j].barh(y + off, 100 * sel.shortfall, height=width, color=shades[k],
+                            label=f"$t_i$ = {t:g} $\\mu$s")
+            axes[1, j].barh(y + off, sel.P_leak_per_qa_pulse.clip(lower=LEAK_FLOOR), height=width, color=shades[k])
+        axes[0, j].axvline(0, color="0.3", lw=0.6)
+        axes[0, j].set_title(_style(scenario, params)[0], fontsize=8)
+        axes[0, j].set_xlabel(r"$F_\mathrm{gate}$ shortfall to true idling (%)", fontsize=7)
+        axes[1, j].set_xscale("log")
+        axes[1, j].set_xlim(LEAK_FLOOR, 3 * max(at.P_leak_per_qa_pulse.max(), 10 * LEAK_FLOOR))
+        axes[1, j].xaxis.set_major_locator(plt.matplotlib.ticker.LogLocator(numticks=4))
+        axes[1, j].set_xlabel(r"$Q_b$ leakage $P_\mathrm{leak}$ per $Q_a$ pulse", fontsize=7)
+    for i in range(2):
+        axes[i, 0].set_yticks(y, [VARIANT_LABELS.get(v, v.replace("_", " ")) for v in variants], fontsize=6.5)
+    axes[0, 0].invert_yaxis()
+    axes[0, -1].legend(frameon=False, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    fig.suptitle(f"$t_g$ = {tg:g} ns, exact process (no readout); leakage below $10^{{{np.log10(LEAK_FLOOR):.0f}}}$ drawn as none",
+                 fontsize=8)
     fig.tight_layout()
     return fig
