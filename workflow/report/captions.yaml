@@ -326,7 +326,7 @@ figures:
       first Pauli set), every number from the RB stage's own superoperators. (a) Leaked Q_b population per
       pulse in Fig. 2's train of Q_a pulses with phases φ, 2φ, ... against φ (Q_b's qubit states averaged),
       the paper's phases marked, the averages over φ dashed; (b) one Q_a pulse of each kind: leakage
-      averaged over Q_b's states and the return from the |2⟩ level. (c) The exact EPS under each virtual-Z
+      averaged over Q_b's states and the return from Q_b's second excited level. (c) The exact EPS under each virtual-Z
       compensation of the Q_a pulses on Q_b (angles for π and π/2), (d) the exact EPS split by removing
       decoherence, then the induced phase, then the coupling to Q_b's leakage transition; (e) the fidelity
       of every RB sequence, their mean and the exact expected decay; (f) each sequence's score against its
