@@ -80,12 +80,16 @@ def ptm_frame(ptm: pd.DataFrame, t_idle_ns: float) -> pd.DataFrame:
     return sel.reset_index(drop=True)
 
 
+ESTIMATOR_LABELS = {"lsq": "least squares", "exact": "exact process", "cptp": "CPTP fit"}
+
+
 def plot_ptm(sel: pd.DataFrame):
-    """Heat maps of R_pq (9 x 4): rows the scenarios, columns lsq and exact."""
+    """Heat maps of R_pq (9 x 4): columns the scenarios, rows least squares and the exact process."""
     cases = sel.drop_duplicates(["scenario", "parameters"])[["scenario", "parameters"]].values.tolist()
-    fig, axes = plt.subplots(len(cases), 2, figsize=(5.0, 2.9 * len(cases)), squeeze=False)
-    for i, (scenario, params) in enumerate(cases):
-        for j, est in enumerate(("lsq", "exact")):
+    fig, axes = plt.subplots(2, len(cases), figsize=(1.9 * len(cases) + 1.4, 5.4), squeeze=False, sharex=True,
+                             sharey=True, layout="constrained")
+    for j, (scenario, params) in enumerate(cases):
+        for i, est in enumerate(("lsq", "exact")):
             d = sel[(sel.scenario == scenario) & (sel.parameters == params) & (sel.estimator == est)]
             r = np.zeros((9, 4))
             r[d.p.values - 1, d.q.values - 1] = d.value.values
@@ -93,8 +97,11 @@ def plot_ptm(sel: pd.DataFrame):
             im = ax.imshow(r, cmap="RdBu_r", vmin=-1, vmax=1, aspect="auto")
             ax.set_xticks(range(4), [f"$P^{{(2)}}_{q}$" for q in range(1, 5)], fontsize=6)
             ax.set_yticks(range(9), [f"$P^{{(3)}}_{p}$" for p in range(1, 10)], fontsize=6)
-            ax.set_title(f"{_style(scenario, params)[0]}: {est}", fontsize=7)
-    fig.colorbar(im, ax=axes, shrink=0.6, label=r"$R_{pq}$")
+            if i == 0:
+                ax.set_title(_style(scenario, params)[0], fontsize=7)
+        axes[0, 0].set_ylabel(ESTIMATOR_LABELS["lsq"], fontsize=8)
+        axes[1, 0].set_ylabel(ESTIMATOR_LABELS["exact"], fontsize=8)
+    fig.colorbar(im, ax=axes, shrink=0.8, label=r"$R_{pq}$")
     fig.suptitle(f"$t_g$ = {sel.tg_ns.iloc[0]:g} ns, $t_i$ = {sel.t_idle_ns.iloc[0] / 1e3:g} $\\mu$s", fontsize=8)
     return fig
 

@@ -47,7 +47,7 @@ LAYOUT_KEY = "wahwah:layout"
 UNITLESS = [r"fidelit", r"F_", r"\\mathcal\{F\}", r"F_\\mathrm", r"P_", r"P\^", r"population", r"number", r"N_",
             r"A_m", r"\$A\$", r"R_\{pq\}", r"uncertaint", r"repeats", r"\\beta", r"\\lambda", r"ratio", r"log",
             r"density", r"shortfall", r"leakage", r"pull", r"parameter", r"signal", r"envelope", r"\$n\$",
-            r"deviation", r"EPS"]
+            r"deviation", r"EPS", r"least squares", r"exact process"]
 
 
 # code names of model parameters and variants -> typeset symbols and words (axes, legends, tick labels)
