@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wahwah.figures.style import plt
+from wahwah.figures.style import plt, typeset
 
 MODEL_STYLE = {"supplement": {"marker": "o", "mfc": "white", "color": "#7f7f7f", "label": "supplement model"},
                "calibrated": {"marker": "s", "color": "#d62728", "label": "calibrated model"}}
@@ -37,37 +37,48 @@ def posterior_frame(table: pd.DataFrame, samples: pd.DataFrame, profile: pd.Data
     return pd.concat(rows, ignore_index=True)
 
 
+def _with_unit(name: str, unit: str) -> str:
+    return f"{typeset(name)} ({'dimensionless' if unit in ('', '1') else unit})"
+
+
 def plot_posteriors(data: pd.DataFrame):
-    """One panel per parameter (prior, Laplace posterior, weighted draws) and the likelihood profile."""
+    """One panel per parameter (prior, Laplace posterior, weighted draws) and the likelihood profile; the legend
+    in the grid's spare cell."""
     panels = list(dict.fromkeys(data.panel))
-    ncol = 3
-    nrow = int(np.ceil(len(panels) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(9.0, 2.6 * nrow))
+    ncol = 4
+    nrow = int(np.ceil((len(panels) + 1) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(10.0, 2.5 * nrow))
     axes = np.atleast_1d(axes).ravel()
+    handles = {}
     for ax, panel in zip(axes, panels):
         d = data[data.panel == panel]
         if panel.startswith("profile_"):
             prof = d[d.curve == "profile_delta_cost"].sort_values("x")
             lap = d[d.curve == "laplace_delta_cost"].sort_values("x")
             ax.semilogy(prof.x, np.maximum(prof.y, 1e-3), "k.-", label="profile (others re-fitted)")
-            ax.semilogy(lap.x, np.maximum(lap.y, 1e-3), "r--", label="Laplace: (x - mean)^2 / 2 sd^2")
-            ax.set_xlabel(panel[len("profile_"):])
-            ax.set_ylabel("-log posterior - min")
-            ax.legend(loc="upper center", frameon=False)
-            continue
-        for curve, style in (("prior", {"color": "#7f7f7f", "ls": "--", "label": "prior"}),
-                             ("posterior_laplace", {"color": "#d62728", "label": "posterior (Laplace)"})):
-            c = d[d.curve == curve]
-            ax.plot(c.x, c.y / c.y.max(), **style)
-        draws = d[d.curve == "importance_draw"]
-        if len(draws):
-            ax.hist(draws.x, bins=15, weights=draws.y, density=False, color="#d62728", alpha=0.25,
-                    label="importance draws (weighted)")
-        ax.set_xlabel(f"{panel} ({d.unit.iloc[0]})" if d.unit.iloc[0] not in ("", "1") else panel)
-        ax.set_yticks([])
+            ax.semilogy(lap.x, np.maximum(lap.y, 1e-3), "r--",
+                        label=r"Laplace: $(x - \bar{x})^2 / 2\sigma^2$")
+            name = panel[len("profile_"):]
+            unit = data[data.panel == name].unit.iloc[0] if (data.panel == name).any() else ""
+            ax.set_xlabel(_with_unit(name, unit))
+            ax.set_ylabel(r"$-\Delta \log$ posterior (nats)")
+            ax.set_title("likelihood profile", fontsize=8)
+        else:
+            for curve, style in (("prior", {"color": "#7f7f7f", "ls": "--", "label": "prior"}),
+                                 ("posterior_laplace", {"color": "#d62728", "label": "posterior (Laplace)"})):
+                c = d[d.curve == curve]
+                ax.plot(c.x, c.y / c.y.max(), **style)
+            draws = d[d.curve == "importance_draw"]
+            if len(draws):
+                ax.hist(draws.x, bins=15, weights=draws.y, density=False, color="#d62728", alpha=0.25,
+                        label="importance draws (weighted)")
+            ax.set_xlabel(_with_unit(panel, d.unit.iloc[0]))
+            ax.set_yticks([])
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
     for ax in axes[len(panels):]:
-        ax.set_visible(False)
-    axes[0].legend(frameon=False, loc="upper left")
+        ax.set_axis_off()
+    axes[len(panels)].legend(list(handles.values()), list(handles), frameon=False, loc="center", fontsize=8)
     fig.tight_layout()
     return fig
 
@@ -106,12 +117,13 @@ def plot_predictions(data: pd.DataFrame):
     ax.axvspan(-1, 1, color="#2ca02c", alpha=0.12, label="within the paper's 1 sd")
     train_end = sum(quoted[quoted.model == "calibrated"].role == "train") - 0.5
     ax.axhline(train_end, color="k", lw=0.6)
-    ax.text(11.5, train_end - 0.3, ROLE_LABEL["train"], ha="right", va="top", fontsize=7)
-    ax.text(11.5, train_end + 0.3, ROLE_LABEL["held_out"], ha="right", va="bottom", fontsize=7)
+    # the y axis is inverted: "bottom" puts a label above the line, "top" below it
+    ax.text(12.3, train_end - 0.15, ROLE_LABEL["train"], ha="right", va="bottom", fontsize=7)
+    ax.text(12.3, train_end + 0.15, ROLE_LABEL["held_out"], ha="right", va="top", fontsize=7)
     ax.set_yticks(range(len(names)), names, fontsize=7)
     ax.invert_yaxis()
     ax.set_xlim(-12.5, 12.5)
-    ax.set_xlabel("(model - paper) / paper's uncertainty (clipped at +-12)")
+    ax.set_xlabel(r"pull: (model $-$ paper) / paper's uncertainty (clipped at $\pm$12)")
     ax.legend(frameon=False, fontsize=7, loc="lower left")
     eps = data[(data.role == "held_out") & data.quantity.str.contains("eps") & (data.paper_value > 0)]
     for model, style in MODEL_STYLE.items():
@@ -121,36 +133,42 @@ def plot_predictions(data: pd.DataFrame):
             bx.vlines(d.paper_value, d.ci68_low, d.ci68_high, color=style["color"], lw=1)
     lim = [2e-3, 0.3]
     bx.plot(lim, lim, "k:", lw=0.8)
-    bx.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper EPS", ylabel="model EPS",
+    bx.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper EPS (fraction)", ylabel="model EPS (fraction)",
            title="held-out RB error per step")
     for r in eps[eps.model == "calibrated"].itertuples():
-        bx.annotate(r.quantity.replace("rb_", ""), (r.paper_value, r.value), fontsize=6, xytext=(3, 3),
-                    textcoords="offset points")
+        bx.annotate(r.quantity.replace("rb_", "").replace("_", " "), (r.paper_value, r.value), fontsize=6,
+                    xytext=(4, -2 if "leakage" in r.quantity else 3), textcoords="offset points",
+                    va="top" if "leakage" in r.quantity else "bottom")
     fig.tight_layout()
     return fig
 
 
 def plot_sensitivity(data: pd.DataFrame):
-    """Tornado chart: per headline number, its change at prior centre -1 / +1 prior width of each parameter."""
+    """Tornado chart: per headline number, its change at prior centre -1 / +1 prior width of each parameter
+    (the two bars side by side in each parameter's row, so neither hides the other)."""
     quantities = list(dict.fromkeys(data.quantity))
     ncol = 2
     nrow = int(np.ceil(len(quantities) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(9.0, 1.5 * nrow + 0.5))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(9.5, 1.75 * nrow + 0.8))
     axes = np.atleast_1d(axes).ravel()
     for ax, q in zip(axes, quantities):
         d = data[data.quantity == q].copy()
         d["range"] = (d.delta_plus - d.delta_minus).abs()
         d = d.sort_values("range")
         yy = np.arange(len(d))
-        ax.barh(yy, d.delta_minus, color="#1f77b4", label="-1 prior width")
-        ax.barh(yy, d.delta_plus, color="#d62728", alpha=0.8, label="+1 prior width")
+        ax.barh(yy - 0.2, d.delta_minus, height=0.4, color="#1f77b4", label="prior centre $-$1 prior width")
+        ax.barh(yy + 0.2, d.delta_plus, height=0.4, color="#d62728", label="prior centre $+$1 prior width")
         ax.axvline(0, color="k", lw=0.6)
-        ax.set_yticks(yy, d.parameter, fontsize=6)
+        ax.set_yticks(yy, [typeset(v) for v in d.parameter], fontsize=6)
         ax.xaxis.set_major_locator(plt.MaxNLocator(4))
         unit = d.unit.iloc[0]
-        ax.set_title(f"{q} (centre {d.value_centre.iloc[0]:.3g}{'' if unit in ('1', '') else ' ' + unit})", fontsize=7)
+        unit = "dimensionless" if unit in ("1", "") else unit
+        ax.set_xlabel(f"change ({unit})", fontsize=7)
+        ax.set_title(f"{q.replace('_', ' ')} (centre {d.value_centre.iloc[0]:.3g}"
+                     f"{'' if unit == 'dimensionless' else ' ' + unit})", fontsize=7)
     for ax in axes[len(quantities):]:
         ax.set_visible(False)
-    axes[0].legend(frameon=False, fontsize=6)
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False, fontsize=7)
+    fig.tight_layout(rect=(0, 0.35 / (1.75 * nrow + 0.8), 1, 1))
     return fig
