@@ -53,7 +53,7 @@ def plot(data: pd.DataFrame):
     """4 x 3 panels (see module docstring) from :func:`plot_frame`'s table."""
     panels = [(k, tr) for k in ("qa", "qb") for tr in TRANSITION_LABEL
               if ((data.transmon == k) & (data.transition == tr)).any()]
-    fig, axes = plt.subplots(len(panels), 3, figsize=(7.5, 2.0 * len(panels) + 0.6), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(len(panels), 3, figsize=(10.5, 2.0 * len(panels) + 0.6), sharex=True, squeeze=False)
     x = np.arange(len(TUNEUP_PAIRS))
     for row, (k, tr) in enumerate(panels):
         d = data[(data.transmon == k) & (data.transition == tr)]
@@ -80,11 +80,11 @@ def plot(data: pd.DataFrame):
                 ax.set_ylabel(rf"$\langle V_{quad}\rangle$ (probe units)")
             else:
                 ax.axhline(0.0, color="0.6", lw=0.6)
-                ax.set_ylabel("deviation along\nstaircase axis")
+                ax.set_ylabel("deviation along staircase\naxis (fraction of a step)")
             ax.set_title(f"{NAMES[k]} {TRANSITION_LABEL[tr]}", fontsize=8)
     for ax in axes[-1]:
         ax.set_xticks(x)
-        ax.set_xticklabels(TUNEUP_PAIRS, rotation=90, fontsize=6)
+        ax.set_xticklabels(TUNEUP_PAIRS, rotation=90, fontsize=5.5, family="monospace")
         ax.set_xlabel("pulse pair (capital: $\\pi$, lower case: $\\pi/2$)", fontsize=7)
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="upper center", ncol=len(labels), frameon=False, fontsize=7)
