@@ -56,15 +56,23 @@ def _transitions(ax, summary: dict) -> None:
     qa, qb = summary["transmons"]["qa"], summary["transmons"]["qb"]
     lines = [(qa["f01_GHz"], r"$\omega_{01}^a$", COLORS["1"], "-"), (qa["f12_GHz"], r"$\omega_{12}^a$", COLORS["2"], "-"),
              (qb["f01_GHz"], r"$\omega_{01}^b$", COLORS["1"], "--"), (qb["f12_GHz"], r"$\omega_{12}^b$", COLORS["2"], "--")]
+    freqs = [f for f, *_ in lines]
+    span = max(freqs) - min(freqs)
     for f, label, color, ls in lines:
         ax.axvline(f, color=color, lw=1.5, ls=ls)
-        ax.text(f, 1.02, label, ha="center", va="bottom", fontsize=7, transform=ax.get_xaxis_transform())
-    ax.annotate("", xy=(qb["f12_GHz"], 0.4), xytext=(qa["f01_GHz"], 0.4),
-                xycoords=ax.get_xaxis_transform(), arrowprops={"arrowstyle": "<->", "lw": 0.8})
+        # close neighbours (delta apart): each label leans away from the other line
+        near = [g for g in freqs if g != f and abs(g - f) < 0.12 * span]
+        ha = "center" if not near else ("right" if near[0] > f else "left")
+        ax.text(f, 1.04, label, ha=ha, va="bottom", fontsize=7, transform=ax.get_xaxis_transform())
+    ax.annotate("", xy=(qb["f12_GHz"], 0.45), xytext=(qa["f01_GHz"], 0.45), xycoords=ax.get_xaxis_transform(),
+                arrowprops={"arrowstyle": "<->", "lw": 0.8, "shrinkA": 0, "shrinkB": 0})
     ax.text((qa["f01_GHz"] + qb["f12_GHz"]) / 2, 0.1, r"$\delta$", ha="center", fontsize=8,
             transform=ax.get_xaxis_transform())
     ax.set_yticks([])
-    ax.set_xlabel("transition frequency / 2$\\pi$ (GHz); solid $Q_a$, dashed $Q_b$", fontsize=7)
+    ax.set_xlabel("transition frequency $\\omega/2\\pi$ (GHz)", fontsize=7)
+    ax.legend(handles=[plt.Line2D([], [], color="0.3", lw=1.5, label="$Q_a$"),
+                       plt.Line2D([], [], color="0.3", lw=1.5, ls="--", label="$Q_b$")],
+              loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False, fontsize=7)
 
 
 def plot(summary: dict, envelopes: pd.DataFrame):
