@@ -143,3 +143,26 @@ def test_poles_and_recoveries():
     np.testing.assert_allclose(total, 1.0)
     with pytest.raises(ValueError, match="poles"):
         lr.pole_map(ideal_gate(1, 0.0, np.pi / 4))
+
+
+@pytest.mark.parametrize("pauli_set", ["experiment", "corrected"])
+def test_own_pulses_at_every_phase_equal_their_direct_propagation(drag_pair, pauli_set):
+    """The fast path: an own slot propagates each pulse once (phase 0) and reaches every drive phase by
+    frames, Ad(D(phi)) S(0) Ad(D(-phi)); that must equal the pulse propagated at phi (noise members,
+    their jumps and the spectator compensation included), and the stationary pole distribution must be
+    invariant under one step."""
+    system, pairs, comp = drag_pair
+    for target in ("qa", "qb"):
+        ch = lr.Channels(system, target, pairs, comp)
+        direct = lr.Channels(system, target, pairs, comp)
+        for role in ("pauli", "pi2", "recovery"):
+            slot = ch.own_slot(pauli_set, role, 16.0)
+            for c, (code, phase, _) in zip(slot.choices, lr.role_choices(pauli_set, role)):
+                if code == lr.PULSE:
+                    theta = lr.THETA_OF_ROLE[role]
+                    np.testing.assert_allclose(c.dense, direct.pulse(target, theta, phase), atol=1e-12)
+                    assert phase == 0.0 or c.channel is ch.pulse(target, theta, 0.0)  # shared, not recomputed
+    pi = lr.stationary_poles(pauli_set)
+    step = lr.pole_transition(pauli_set, "pauli") @ lr.pole_transition(pauli_set, "pi2")
+    np.testing.assert_allclose(step @ pi, pi, atol=1e-12)
+    assert pi.sum() == pytest.approx(1.0)

@@ -41,6 +41,7 @@ computational subspace. A_predicted: F(N -> infinity) of the averaged channel's 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -79,12 +80,23 @@ def ideal_superop(u: np.ndarray) -> np.ndarray:
 @dataclass(frozen=True)
 class Choice:
     """One way a slot of the target's own carrier can go: probability per source pole (6,), the pole
-    permutation and ideal superoperator of its ideal gate, and its channel (n, n) on M x d^2."""
+    permutation and ideal superoperator of its ideal gate, and its channel diag(left) channel diag(right)
+    (n, n) on M x d^2. Choices that differ only in frame phases share ``channel`` (the same array):
+    a pulse of drive phase phi is Ad(D(phi)) S(0) Ad(D(-phi)), a virtual Z Ad(D(a)) idle; ``left`` and
+    ``right`` (n,) are those diagonal frames, None for the identity."""
 
     prob: np.ndarray
     perm: np.ndarray
     ideal: np.ndarray
     channel: np.ndarray
+    left: np.ndarray | None = None
+    right: np.ndarray | None = None
+
+    @property
+    def dense(self) -> np.ndarray:
+        """The choice's channel (n, n)."""
+        out = self.channel if self.left is None else self.left[:, None] * self.channel
+        return out if self.right is None else out * self.right[None, :]
 
 
 @dataclass(frozen=True)
@@ -106,14 +118,37 @@ def _times(channel: np.ndarray, x: np.ndarray) -> np.ndarray:
     return np.matmul(channel, x) if x.ndim == 3 else (channel @ x.T).T
 
 
+def _along(v: np.ndarray | None, x: np.ndarray) -> np.ndarray:
+    """x (P, n, ...) times the diagonal v (n,) on axis 1 (v None: the identity)."""
+    return x if v is None else x * v.reshape((1, -1) + (1,) * (x.ndim - 2))
+
+
+def _active(slot: Own) -> list[list[Choice]]:
+    """The choices of nonzero probability, grouped by shared channel (one matrix product per group)."""
+    groups: dict[int, list[Choice]] = {}
+    for c in slot.choices:
+        if np.any(c.prob):
+            groups.setdefault(id(c.channel), []).append(c)
+    return list(groups.values())
+
+
+def _applied(slot: Own, x: np.ndarray) -> list[tuple[Choice, np.ndarray]]:
+    """(choice, its channel on axis 1 of x (P, n, ...)) for the active choices of an own slot; the channel
+    each group shares is read once for all its choices."""
+    out = []
+    for group in _active(slot):
+        y = _times(group[0].channel, np.concatenate([_along(c.right, x) for c in group]))
+        out += [(c, _along(c.left, part)) for c, part in zip(group, np.split(y, len(group)))]
+    return out
+
+
 def apply_poles(slot, x: np.ndarray) -> np.ndarray:
     """Pole-tracked states x (6, n) or (6, n, c) after ``slot``."""
     if isinstance(slot, Fixed):
         return _times(slot.channel, x)
     out = np.zeros_like(x)
-    for c in slot.choices:
-        if np.any(c.prob):
-            out[c.perm] += _times(c.channel, x) * c.prob.reshape((6,) + (1,) * (x.ndim - 1))
+    for c, y in _applied(slot, x):
+        out[c.perm] += y * c.prob.reshape((6,) + (1,) * (x.ndim - 1))
     return out
 
 
@@ -121,10 +156,12 @@ def pull_back(slot, f: np.ndarray) -> np.ndarray:
     """A linear functional f (6, n) of pole-tracked states after ``slot``, as a functional of those before."""
     if isinstance(slot, Fixed):
         return f @ slot.channel
-    out = np.zeros_like(f)
-    for c in slot.choices:
-        if np.any(c.prob):
-            out += c.prob[:, None] * (f[c.perm] @ c.channel)
+    out = np.zeros(f.shape, dtype=complex)
+    for group in _active(slot):
+        rows = np.concatenate([f[c.perm] if c.left is None else f[c.perm] * c.left for c in group])
+        y = rows @ group[0].channel
+        for c, part in zip(group, np.split(y, len(group))):
+            out += c.prob[:, None] * (part if c.right is None else part * c.right)
     return out
 
 
@@ -133,10 +170,8 @@ def apply_twirl(slot, x: np.ndarray) -> np.ndarray:
     if isinstance(slot, Fixed):
         return _times(slot.channel, x)
     out = np.zeros_like(x)
-    for c in slot.choices:
-        p = float(c.prob[0])
-        if p:
-            out += p * np.tensordot(c.ideal.conj(), _times(c.channel, x), axes=(1, 0))
+    for c, y in _applied(slot, x):
+        out += float(c.prob[0]) * np.tensordot(c.ideal.conj(), y, axes=(1, 0))
     return out
 
 
@@ -155,13 +190,20 @@ def role_choices(pauli_set: str, role: str) -> list[tuple[int, float, np.ndarray
     return out
 
 
+@lru_cache(maxsize=None)
+def pole_transition(pauli_set: str, role: str) -> np.ndarray:
+    """Transition matrix (6, 6) of the ideal pole over a slot of ``role`` (column: the source pole)."""
+    out = np.zeros((6, 6))
+    theta = np.pi if role == "pauli" else np.pi / 2
+    for code, phase, prob in role_choices(pauli_set, role):
+        out[pole_map(ideal_gate(code, phase, theta)), np.arange(6)] += prob
+    out.setflags(write=False)
+    return out
+
+
 def pole_chain(pauli_set: str, role: str, q: np.ndarray) -> np.ndarray:
     """Distribution (6,) of the ideal pole after a slot of ``role`` from distribution ``q``."""
-    out = np.zeros(6)
-    for code, phase, prob in role_choices(pauli_set, role):
-        theta = np.pi if role == "pauli" else np.pi / 2
-        np.add.at(out, pole_map(ideal_gate(code, phase, theta)), prob * q)
-    return out
+    return pole_transition(pauli_set, role) @ q
 
 
 class Channels:
@@ -219,13 +261,14 @@ class Channels:
         choices = []
         for code, phase, prob in role_choices(pauli_set, role):
             u = ideal_gate(code, phase, np.pi if theta == "pi" else np.pi / 2)
-            if code == PULSE:
-                channel = self.pulse(self.k, theta, phase)
+            if code == PULSE:  # Ad(D(phase)) S(0) Ad(D(-phase)): one propagation for every phase
+                f = self.frame(phase)
+                choice = Choice(prob, pole_map(u), ideal_superop(u), self.pulse(self.k, theta, 0.0), f, f.conj())
             elif code == VIRTUAL_Z:
-                channel = self.frame(phase)[:, None] * self.idle(tg_ns)
+                choice = Choice(prob, pole_map(u), ideal_superop(u), self.idle(tg_ns), self.frame(phase))
             else:
-                channel = self.idle(tg_ns)
-            choices.append(Choice(prob, pole_map(u), ideal_superop(u), channel))
+                choice = Choice(prob, pole_map(u), ideal_superop(u), self.idle(tg_ns))
+            choices.append(choice)
         return Own(tuple(choices))
 
     def other_slot(self, carrier: str, role: str, pulse_probability: float, tg_ns: float) -> tuple[np.ndarray, float]:
@@ -315,14 +358,16 @@ def readout(system: OpenSystem, transmon: str) -> np.ndarray:
 def end_functionals(model: CaseModel) -> dict[float, np.ndarray]:
     """Per probability (0 or 1) that the other carrier is on the equator: ``readout`` pulled back through
     the recovery and last Pauli slots, (2, 6, n)."""
-    ch = model.channels
-    out = {}
-    for e in (0.0, 1.0):
-        f = readout(ch.system, ch.k)
-        for slot in reversed(model.role("recovery", e) + model.role("pauli")):
-            f = np.stack([pull_back(slot, g) for g in f])
-        out[e] = f
-    return out
+    if "ends" not in model._roles:
+        ch = model.channels
+        out = {}
+        for e in (0.0, 1.0):
+            f = readout(ch.system, ch.k)
+            for slot in reversed(model.role("recovery", e) + model.role("pauli")):
+                f = np.stack([pull_back(slot, g) for g in f])
+            out[e] = f
+        model._roles["ends"] = out
+    return model._roles["ends"]
 
 
 def exact_decay(model: CaseModel, n_max: int) -> dict[str, np.ndarray]:
@@ -438,12 +483,18 @@ def asymptote(model: CaseModel, twirl: np.ndarray) -> float:
     return float(np.real(np.einsum("pi,p,i->", f, pi, b @ rho)))
 
 
+@lru_cache(maxsize=None)
+def _stationary_poles(pauli_set: str) -> tuple[float, ...]:
+    q = pole_chain(pauli_set, "pauli", np.eye(6)[0])
+    step = pole_transition(pauli_set, "pauli") @ pole_transition(pauli_set, "pi2")
+    for _ in range(200):
+        q = step @ q
+    return tuple(q)
+
+
 def stationary_poles(pauli_set: str) -> np.ndarray:
     """Long-sequence distribution (6,) of the ideal pole before a data point's recovery."""
-    q = pole_chain(pauli_set, "pauli", np.eye(6)[0])
-    for _ in range(200):
-        q = pole_chain(pauli_set, "pauli", pole_chain(pauli_set, "pi2", q))
-    return q
+    return np.array(_stationary_poles(pauli_set))
 
 
 def case_quantities(model: CaseModel, n_max: int) -> tuple[dict, dict[str, np.ndarray]]:
