@@ -5,7 +5,12 @@ import os
 import threading
 from pathlib import Path
 
-import numpy as np
+# One BLAS thread per process, set before numpy loads OpenBLAS: pytest-xdist already runs a worker per
+# core (and Snakemake runs each smoke job with its own thread count); more threads only contend.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import numpy as np  # noqa: E402
 import pytest
 
 from wahwah.physics.device import load_device
