@@ -151,10 +151,13 @@ def plot_procedure(data: pd.DataFrame, table: list[dict] = (), vmin: float = 1e-
                             ms=8)
         row[0].set_ylabel(f"{THETA_LABELS[theta]} pulses\n" + r"$\omega_m/2\pi$ (MHz)")
         fig.colorbar(images[0], ax=row[:2], label=r"$\max_\phi P_2^b$", shrink=0.9)
-        fig.colorbar(dimg, ax=row[2], label="decades", shrink=0.9, extend="both")
-        fig.colorbar(bimg, ax=row[3], label="ns", shrink=0.9, extend="both")
+        fig.colorbar(dimg, ax=row[2], label=r"$\log_{10}$ ratio (decades)", shrink=0.9, extend="both")
+        fig.colorbar(bimg, ax=row[3], label=r"$\Delta\beta$ (ns)", shrink=0.9, extend="both")
     for ax in axes[-1]:
         ax.set_xlabel(r"$A_m$")
     fig.suptitle(f"Fig. S3 by the measured maps' procedure: bias point {keys.bias_point}, "
-                 f"$t_g$ = {keys.tg_ns:g} ns (circles: Table S3's manual optima)", fontsize=9)
+                 f"$t_g$ = {keys.tg_ns:g} ns", fontsize=9)
+    fig.legend(handles=[plt.Line2D([], [], ls="none", marker="o", mfc="none", mec="0.2", mew=1.3, ms=8,
+                                   label="Table S3's manual optimum")],
+               loc="outside lower center", frameon=False, fontsize=7)
     return fig
