@@ -4,7 +4,7 @@
 rule device_model:
     input:
         device=RUN["device"],
-        code=src("config/runconfig", "report/device_summary"),
+        code=src("physics/device", "report/device_summary"),
     output:
         "results/device/bias{bias}.json",
     params:

@@ -10,11 +10,7 @@ from collections import Counter
 
 from wahwah.config.configtools import ConfigError, file_setting, key_path, load_yaml, validate
 from wahwah.config.devicefile import TRANSMONS, load_device_file
-
-
-def table_key(row: dict) -> tuple:
-    """Identity of a Table S3 row: (bias_point, tg_ns, target, envelope, theta)."""
-    return (row["bias_point"], float(row["tg_ns"]), row["target"], row["envelope"], row["theta"])
+from wahwah.config.pulsetable import table_key
 
 
 def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dict]:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pandas as pd
 
-from wahwah.config.runconfig import table_key
+from wahwah.config.pulsetable import table_key
 from wahwah.control.landscape import Panel, delta_offsets, grid_axes, landscape, make_panel
 from wahwah.control.optima import optimum_row, robust_optimum
 from wahwah.control.optimal import OptimalPulse, optimise, peak_MHz, played, quality, waveform_table

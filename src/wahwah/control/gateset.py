@@ -18,7 +18,7 @@ from wahwah.control.gates import CalibratedGate, CalibrationError, calibrate
 from wahwah.physics.engine import GateSuperops, OpenSystem, gate_superops
 from wahwah.physics.model import driven_transmon
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, sampled_waveform
-from wahwah.config.runconfig import table_key
+from wahwah.config.pulsetable import table_key
 
 
 
