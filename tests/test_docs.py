@@ -158,3 +158,45 @@ def test_default_link_is_relative_to_the_report(monkeypatch):
     assert (ROOT / "results" / link).resolve() == ROOT / "docs/_build/html/modelling/device.html"
     monkeypatch.setenv("WAHWAH_DOCS_URL", "https://example.org/wahwah/")
     assert docs_link("fig2") == "https://example.org/wahwah/modelling/device.html"
+
+
+def test_docstrings_render_without_warnings():
+    """Every docstring autodoc shows, after the docs' own escaping, parses as reST without a warning
+    (CI's docs build turns any into an error); Sphinx's roles stand in as plain literals here."""
+    import importlib
+    import inspect
+
+    from docutils.core import publish_doctree
+    from docutils.parsers.rst import roles
+    from docutils.utils import Reporter
+
+    def literal(name, rawtext, text, lineno, inliner, options=None, content=None):
+        from docutils import nodes
+        return [nodes.literal(rawtext, text)], []
+
+    for role in ("func", "class", "data", "mod", "meth", "attr", "exc", "obj", "const"):
+        roles.register_local_role(role, literal)
+        roles.register_local_role(f"py:{role}", literal)
+
+    problems = []
+    for names in api_pages.modules().values():
+        for name in names:
+            module = importlib.import_module(name)
+            objects = [(name, module)] + [
+                (f"{name}.{k}", v) for k, v in vars(module).items()
+                if (inspect.isfunction(v) or inspect.isclass(v)) and getattr(v, "__module__", None) == name
+                and not k.startswith("_")]  # autodoc's members: public ones
+            objects += [(f"{o}.{k}", v) for o, c in objects[1:] if inspect.isclass(c)
+                        for k, v in vars(c).items() if inspect.isfunction(v) and not k.startswith("_")]
+            for label, obj in objects:
+                doc = inspect.getdoc(obj)
+                if not doc:
+                    continue
+                text = "\n".join(api_pages.separate_indented([api_pages.escape_line(x) for x in doc.splitlines()]))
+                tree = publish_doctree(text, settings_overrides={"report_level": Reporter.SEVERE_LEVEL + 1,
+                                                                 "halt_level": Reporter.SEVERE_LEVEL + 1,
+                                                                 "warning_stream": False})
+                messages = [m for m in tree.findall(lambda n: n.tagname == "system_message")
+                            if int(m["level"]) >= Reporter.WARNING_LEVEL]
+                problems += [f"{label}: {m.astext()[:120]}" for m in messages]
+    assert not problems, "\n".join(problems[:20])

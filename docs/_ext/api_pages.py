@@ -87,8 +87,11 @@ def separate_indented(lines: list[str]) -> list[str]:
         indent = len(line) - len(line.lstrip())
         if _BULLET.match(line):
             list_indent = indent
-        elif list_indent is not None and indent <= list_indent:
+        elif list_indent is not None and indent <= list_indent:  # a paragraph right after a list
             list_indent = None
+            if out and out[-1].strip():
+                out.append("")
+                prev_indent, in_block = None, False
         if prev_indent is not None and list_indent is None and not out[-1].rstrip().endswith("::"):
             if indent > prev_indent and not in_block:
                 out.append("")
