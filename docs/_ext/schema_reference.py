@@ -20,6 +20,13 @@ PAGES = {
     "device": ("Device file keys", "`config/devices/*.yaml`, the file a run config's `device` names"),
 }
 NO_DESCRIPTION = "(no description)"
+UNITS = {"_ns": "ns", "_us": "µs", "_MHz": "MHz", "_GHz": "GHz", "_deg": "deg", "_GSps": "GS/s", "_rad": "rad"}
+
+
+def unit(path: str) -> str:
+    """The unit a key's name carries (config/README.md: units are in the key names), else ""."""
+    last = path.rsplit(".", 1)[-1].removesuffix("[]")
+    return next((u for suffix, u in UNITS.items() if last.endswith(suffix)), "")
 
 
 def load(name: str) -> dict:
@@ -63,10 +70,10 @@ def _allowed(node: dict, root: dict) -> str:
             parts.append(a)
     if "enum" in node:
         parts.append(", ".join(f"`{v}`" for v in node["enum"]))
-    bounds = [("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="), ("exclusiveMaximum", "<"),
-              ("minItems", "items >="), ("maxItems", "items <="), ("minProperties", "entries >="),
-              ("pattern", "matches")]
-    parts += [f"{sym} {node[k]}" for k, sym in bounds if k in node]
+    bounds = [("minimum", ">= {}"), ("exclusiveMinimum", "> {}"), ("maximum", "<= {}"), ("exclusiveMaximum", "< {}"),
+              ("minItems", "at least {} items"), ("maxItems", "at most {} items"),
+              ("minProperties", "at least {} entries"), ("pattern", "matches `{}`")]
+    parts += [form.format(node[k]) for k, form in bounds if k in node]
     if node.get("uniqueItems"):
         parts.append("unique items")
     if node.get("type") == "array" and "items" in node:
@@ -122,15 +129,16 @@ def render(name: str) -> str:
         f"Generated from `src/wahwah/config/schemas/{name}.schema.yaml` when the docs are built "
         f"(`docs/_ext/schema_reference.py`): {what}. {len(rows)} keys, {missing} without a description "
         "in the schema. A key's description, default and allowed values live in the schema only; "
-        "edit them there. Paths are dotted; `[]` is an item of a list, `<name>` a key you choose.",
+        "edit them there. Paths are dotted; `[]` is an item of a list, `<name>` a key you choose; the unit is "
+        "the one the key's name ends in (`_ns`, `_MHz`, ...).",
         "",
-        "| key | type | default | allowed | description |",
-        "|---|---|---|---|---|",
+        "| key | type | unit | default | allowed | description |",
+        "|---|---|---|---|---|---|",
     ]
     for r in rows:
         key = f"`{r['path']}`" + (" (required)" if r["required"] else "")
         default = f"`{_cell(r['default'])}`" if r["default"] else ""
-        out.append(f"| {_cell(key)} | {_cell(r['type'])} | {default} | {_cell(r['allowed'])} | "
+        out.append(f"| {_cell(key)} | {_cell(r['type'])} | {unit(r['path'])} | {default} | {_cell(r['allowed'])} | "
                    f"{_cell(r['description']) or NO_DESCRIPTION} |")
     return "\n".join(out) + "\n"
 
