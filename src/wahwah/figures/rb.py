@@ -62,7 +62,7 @@ def intercept_text(intercept: float, low: float, high: float) -> str:
 def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_ns: float, sets: list[str]):
     """EPS (linear axis, as the paper's Figs. 3 and S4) against t_s; the linear fit of standard RB drawn from
     t_s = 0, its intercept marked there with its 95 % interval and quoted as the paper quotes it."""
-    quotes = []
+    quotes, ringed = [], False
     for spec, label, color, marker in SERIES[target]:
         for k, pauli in enumerate(sets):
             sel = _select(eps[eps.selected & np.isclose(eps.tg_ns, tg_ns) & (eps.pauli_set == pauli)], target, spec)
@@ -75,6 +75,7 @@ def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_n
             leak = sel[sel.model.str.startswith("leakage")]
             if len(leak) and len(leak) < len(sel):  # the series switches fit model: ring the leakage-form points
                 ax.plot(leak.ts_ns + 0.8 * k, 100 * leak.eps, **LEAKAGE_RING)
+                ringed = True
             if spec[0] == "standard" and k == 0:
                 fit = _select(extrapolation[np.isclose(extrapolation.tg_ns, tg_ns)
                                             & (extrapolation.pauli_set == pauli)], target, spec)
@@ -94,6 +95,7 @@ def _panel(ax, eps: pd.DataFrame, extrapolation: pd.DataFrame, target: str, tg_n
     ax.axhline(0, color="0.6", lw=0.5)
     ax.set_xlabel(r"step time $t_s$ (ns)")
     ax.set_ylabel(f"{NAMES[target]} error per step (%)")
+    return ringed
 
 
 def plot_eps(eps: pd.DataFrame, extrapolation: pd.DataFrame, gate_times: list[float], sets: list[str]):
@@ -104,20 +106,22 @@ def plot_eps(eps: pd.DataFrame, extrapolation: pd.DataFrame, gate_times: list[fl
     """
     fig, axes = plt.subplots(2, len(gate_times), figsize=(3.6 * len(gate_times) + 2.6, 6.0), squeeze=False,
                              sharex=True)
+    ringed = False
     for j, tg in enumerate(gate_times):
         for i, target in enumerate(("qb", "qa")):
             ax = axes[i, j]
-            _panel(ax, eps, extrapolation, target, tg, sets)
+            ringed |= _panel(ax, eps, extrapolation, target, tg, sets)
             panel_letter(ax, "bc"[i] if len(gate_times) == 1 else "abcd"[2 * i + j])
             ax.set_title(f"{NAMES[target]}, $t_g$ = {tg:g} ns", fontsize=8, loc="right")
             if i == 0:
                 ax.set_xlabel("")
     ts_max = eps[eps.tg_ns.isin(gate_times)].ts_ns.max()
     axes[0, 0].set_xlim(-4, 1.04 * ts_max)
-    keys = [*fill_key(*(PAULI_LABELS.get(s, s) for s in sets[:2])),
+    keys = [*(fill_key(*(PAULI_LABELS.get(s, s) for s in sets[:2])) if len(sets) > 1 else []),
             plt.Line2D([], [], color="0.3", ls="--", lw=0.8, label="linear fit of standard RB, first points"),
             plt.Line2D([], [], color="0.3", ls="none", marker="*", ms=7, label="its $t_s = 0$ intercept (95 %)"),
-            plt.Line2D([], [], label="fitted by the leakage form\n(other points: paper's form)", **LEAKAGE_RING)]
+            *([plt.Line2D([], [], label="fitted by the leakage form\n(other points: paper's form)", **LEAKAGE_RING)]
+              if ringed else [])]
     for i in range(2):
         handles, labels = axes[i, -1].get_legend_handles_labels()
         extra = keys if i == 0 else []
