@@ -45,7 +45,10 @@ figures:
       virtual-Z compensation) of {rb_sequences} sequences ({rb_trains} trains × {rb_randomisations}
       Pauli randomisations) spanning {rb_span} µs; EPS from the amplitude-free fits with 95 %
       bootstrap intervals ({rb_bootstrap} resamples); dashed: straight-line extrapolation of standard
-      RB to t_s = 0. Q_b's minimal EPS ({rb_target_eps}) is consumed by the fit of its noise
+      RB to t_s = 0, whose intercept (star, 95 % interval) is quoted top left in the paper's form
+      (its own: (−6 ± 9)×10⁻⁴); filled/open markers: the experiment's/the corrected Pauli set; ringed: points of a
+      series whose selected fit is the leakage form (the others the paper's form). Linear axes as in the
+      paper and Fig. S4; the schematic panel (a) is omitted. Q_b's minimal EPS ({rb_target_eps}) is consumed by the fit of its noise
       correlation time (figure rb_noise) and is no prediction.
 
   fig4:
@@ -58,7 +61,11 @@ figures:
       estimator, unweighted least squares through the simulated dispersive readout with calibrated β
       ({qpt_shots} shots per setting and sequence, {qpt_sequences} Q_a sequences; bars: 95 % bootstrap);
       open markers: the CPTP fit; lines: the engine's exact process; grey: the supplement's
-      true-idling model with T1 and the simulated Ramsey T_φ.
+      true-idling model with T1 and the T_φ of the simulated Ramsey fit (figure idle_model uses Table S2's
+      T2Ramsey instead, hence its slightly different T_φ: the simulated Ramsey decay of the calibrated
+      noise is not exactly Table S2's). Least squares is not constrained to the physical range (dotted
+      at 1): at t_i = 0 it exceeds 1 by up to about 1 % (readout SPAM), shown unclipped. Panels (b)-(d) as
+      the paper's; its pulse-sequence schematic (a) is omitted.
 
   figS2:
     label: Fig. S2
@@ -78,8 +85,10 @@ figures:
       (left) and π/2 (right) pulses at bias point 1, t_g = 16 ns (the paper's panels b and d). Each of
       the {ls_nAm} × {ls_nfm} grid points (A_m from {ls_Am_min} to {ls_Am_max}, f_m from {ls_fm_min} to
       {ls_fm_max} MHz) is a Q_a pulse with A_θ and β calibrated; grey: invalid points; circles: Table
-      S3's manual optima; stars: the simulated optima (results/tables/wahwah_optima.csv, scorecard
-      rows citing Table S3; Fig. S3).
+      S3's manual optima; stars: the simulated optima, the lowest max_φ P2b among the pulses whose gate
+      error is below the cap (white dashed contour, hatched beyond; the cap is Table S3's pulse's gate
+      error, quoted in each panel) (results/tables/wahwah_optima.csv, scorecard rows citing Table S3;
+      Fig. S3). The bias point's δ/2π is in the title.
 
   figS3_panel:
     label: Fig. S3, bias {bias}, {tg} ns
@@ -88,8 +97,9 @@ figures:
       The Fig. S3 landscape max_φ P2b over (A_m, ω_m/2π) for Q_a π (left) and π/2 (right) pulses at
       bias point {bias}, t_g = {tg} ns, a panel the paper does not show (its figure has bias point 1 at
       16 ns). Same simulation as figS3: {ls_nAm} × {ls_nfm} calibrated pulses, {ls_pulses} pulses,
-      {ls_phases} phases; circles: Table S3's optima where it lists this (bias point, t_g); stars: the
-      simulated optima.
+      {ls_phases} phases; circles: Table S3's optima where it lists this (bias point, t_g; no entry
+      otherwise); stars: the simulated optima below the gate-error cap (white dashed contour, hatched
+      beyond; quoted in each panel); δ/2π of the bias point in the title.
 
   figS3_measured_procedure:
     label: Fig. S3 (a, c) procedure
@@ -108,7 +118,8 @@ figures:
     caption: >-
       As Fig. 3 at the longer gate times t_g = {rb_s4_tg} ns (one column each): EPS of Q_b (top) and
       Q_a (bottom) against t_s for standard and alternating RB, with 95 % bootstrap intervals and the
-      straight-line extrapolation of standard RB. Same simulation and fits as Fig. 3 ({rb_sequences}
+      straight-line extrapolation of standard RB to its t_s = 0 intercept (star, quoted top left); linear
+      axes as in Fig. 3, the same markers. Same simulation and fits as Fig. 3 ({rb_sequences}
       sequences per case); t_g \|δ\|/2π at these gate times is a scorecard row (Fig. S4 caption).
 
   figS5:
@@ -119,7 +130,11 @@ figures:
       idling Q_b against t_i ({qpt_tidle} µs), one column per t_g ({qpt_tg} ns), for true idling and Q_a
       RB pulses. Markers: least-squares estimate through the simulated readout; open markers: CPTP fit;
       lines: exact process; grey: the supplement's model F1 = (1 + exp(−t/T1))/2,
-      F2 = exp(−t/2T1) exp(−t²/T_φ²).
+      F2 = exp(−t/2T1) exp(−t²/T_φ²). No error bars: the analysis bootstraps F_gate only (Fig. 4's bars).
+      The least-squares estimate is unconstrained and shown unclipped (dotted: the physical range 0 to 1):
+      at t_i = 0 F1 exceeds 1 by up to about 1.3 % (readout SPAM), and where F2 has decayed it scatters a
+      few 10⁻³ (up to 0.05 under DRAG) below 0; the CPTP fit stays within [0, 1] for F1, while F2 of any
+      physical map can be slightly negative. Panels (a)-(c) F1, (d)-(f) F2, as the paper's.
 
   coherence:
     shows: simulated T2 against Table S2
@@ -143,14 +158,18 @@ figures:
     caption: >-
       True idling of {idle_transmon}: simulated F1, F2 and F_gate (points, {idle_points} idle times up
       to {idle_tmax} µs) against the supplement's analytic model (lines) with T1 and T_φ. It checks the
-      open-system engine against the model that Figs. 4 and S5 are compared with.
+      open-system engine against the model that Figs. 4 and S5 are compared with. T_φ here follows from
+      Table S2's T2Ramsey (the engine's input); Figs. 4 and S5 take it from the simulated Ramsey fit
+      (figure coherence), which differs by a few per cent, so their T_φ differs accordingly.
 
   speed_limit:
     shows: DRAG vs optimised Wah-Wah leakage vs t_g
     caption: >-
       Leakage max_φ P2b after four Q_a pulses against t_g ({gate_times} ns) for DRAG (dashed) and the
       optimised Wah-Wah pulse (solid) at each bias point ({bias_points}), π and π/2 pulses; dotted: the
-      speed limit 2π/δ of each bias point. From the optimiser's table results/tables/wahwah_optima.csv:
+      speed limit 2π/δ of each bias point. Wah-Wah values below 10⁻⁷ are exact cancellations to the
+      optimiser's resolution (they scatter from 10⁻⁸ to 10⁻¹³): open triangles on the shaded floor, no line
+      through them. From the optimiser's table results/tables/wahwah_optima.csv:
       where Wah-Wah cancels the leakage that DRAG cannot below the speed limit.
 
   speed_limit_map:
@@ -216,12 +235,15 @@ figures:
       The fidelity decays behind Fig. 3 (t_g = {rb_main_tg} ns, shortest t_s of each case): Q_b
       standard RB, alternating with Q_a DRAG and alternating with the optimised Wah-Wah. Mean and SEM
       over {rb_sequences} sequences with the paper's standard and leakage fits and their amplitude-free
-      forms (thick: the one used for the EPS); dotted: the leakage asymptote A = 1/3.
+      (SPAM-corrected) forms (thick: the one used for the EPS); dotted: the leakage asymptote A = 1/3.
+      Only converged fits are drawn: a fit with A within 10⁻³ of its model's bound or a decay amplitude
+      below 1 % counts as failed, and each panel's title says how many failed.
 
   rb_budget:
     shows: EPS with decoherence off / ideal gates
     caption: >-
-      Error budget of every RB case at its shortest t_s (t_g = {rb_main_tg} ns), log scale: EPS of the
+      Error budget of every RB case at its shortest t_s (t_g = {rb_main_tg} ns), log scale, bars with their
+      95 % bootstrap intervals: EPS of the
       full model, with decoherence off (coherent errors only: leakage, induced phases, calibration)
       and with ideal gates plus decoherence (the decoherence limit). It shows which RB numbers
       leakage sets and which the Table S2 coherence sets.
@@ -290,7 +312,8 @@ figures:
       Wah-Wah leaks about 1e-8 per pulse, as the landscape promises; with noise about 2e-4 (decoherence
       during the transient excursion into the second level), and Q_b frequency noise, which moves delta and so
       the Stark phase, makes most of the Wah-Wah gap. Under DRAG the loss is leakage; exact virtual Zs change
-      it little (Fig. S5).
+      it little (Fig. S5). The budget is the exact process averaged over the sequences, so it has no
+      sampling interval to draw; leakage below 10⁻¹² (none) is drawn as an empty bar.
 
   inference:
     shows: priors, posteriors and the likelihood profile of the fitted couplings
@@ -316,7 +339,8 @@ figures:
     caption: >-
       Tornado chart: change of each headline number (Fig. 2 leakage, RB baselines, alternating EPS, the
       leakage asymptote A, the QPT DRAG shortfall, the phases) when one parameter moves by −1 (blue) or +1
-      (red) prior width from the supplement's value; RB and QPT numbers at reduced counts
+      (red) prior width from the supplement's value (the two bars side by side in each row; units on each
+      axis); RB and QPT numbers at reduced counts
       ({inf_rb_sequences} RB sequences, common to every member).
 
   alt_drag_anatomy:
