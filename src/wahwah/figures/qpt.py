@@ -56,8 +56,10 @@ def plot_fidelities(table: pd.DataFrame, quantities: list[str]):
                             capsize=1.5, lw=0.7, label=label)
                 cp = grp[grp.estimator == "cptp"].sort_values("t_idle_ns")
                 ax.plot(cp.t_idle_ns / 1e3, cp[q], ls="none", marker=marker, ms=5, mfc="none", color=color, mew=0.6)
-            for bound in (0.0, 1.0):
-                ax.axhline(bound, color="0.75", lw=0.6, ls=":", zorder=0)
+            low = ax.get_ylim()[0]
+            for bound in (0.0, 1.0):  # the physical range, where the data reach it (no axis stretched to 0)
+                if bound > low:
+                    ax.axhline(bound, color="0.75", lw=0.6, ls=":", zorder=0)
             ax.set_ylabel(QUANTITY_LABELS[q])
             panel_letter(ax, letters[i * len(tgs) + j])
             ax.set_title(f"$t_g$ = {tg:g} ns", fontsize=8, loc="right")
