@@ -24,6 +24,7 @@ include: "workflow/rules/qpt_distribution.smk"
 if RUN["model"] == "supplement":
 
     include: "workflow/rules/inference.smk"
+    include: "workflow/rules/inference_loo.smk"
 
 
 include: "workflow/rules/speed_map.smk"

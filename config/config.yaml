@@ -260,6 +260,12 @@ inference:                      # calibrate the uncertain couplings on Figs. 2, 
     standard_tb_points: 4       # first t_b of rb.standard per reduced member (the intercept)
     qpt_sequences: 4            # of tomography's Q_a sequences, per reduced member
     qpt_t_idle_us: [0.1, 0.2, 0.3, 0.5, 1.0]
+  loo:                          # which data pin what (issue 20 §1; target `adequacy`; docs/modelling/inference_loo.md)
+    enabled: false              # true: `rule all` builds the adequacy outputs too (the default run leaves them to `adequacy`)
+    groups: [fig2, figS2, figS3, bias23, phase_qb, phase_qa, beta]   # each left out in turn (analysis/inference_loo.py GROUPS)
+    discrepancy: {enabled: true, prior_sd_log: 1.0}   # sigma_g -> s_g sigma_g, half-normal prior on log s_g with this scale
+    predictive: {draws: 3, seed: 2020, rb_sequences: 16, standard_tb_points: 2, qpt_sequences: 4, qpt_t_idle_us: [0.1, 0.3, 1.0]}   # reduced held-out RB/QPT per variant
+    profile: {parameter: lambda2_b, points: 9, span: 3.0, max_nfev: 6}   # the posterior's shape over the prior box
 
 chip:                           # beyond the paper: N transmons on one feedline (target chip; config/README.md, "Chips of N transmons")
   enabled: false                # true: rule all builds it too

@@ -50,6 +50,11 @@ inference:                      # reduced fit, profile and predictive ensemble
   fit: {sobol_points: 4, starts: 1, max_nfev: 4, importance_draws: 8}
   profile: {points: 3, max_nfev: 2}
   predictive: {draws: 2, rb_sequences: 4, standard_tb_points: 2, qpt_sequences: 2, qpt_t_idle_us: [0.2, 0.4]}
+  loo:                          # issue 20 §1 (target adequacy): two groups, tiny counts
+    enabled: true
+    groups: [phase_qb, beta]
+    predictive: {draws: 2, rb_sequences: 2, standard_tb_points: 2, qpt_sequences: 1, qpt_t_idle_us: [0.2, 0.4]}
+    profile: {points: 3, max_nfev: 1}
 beyond:                         # robustness and AWG realism: one gate time, seconds (CI exercises the stage)
   enabled: true
   width: {max_MHz: 5.0, step_MHz: 0.5}

@@ -2,9 +2,10 @@
 # RB and QPT predicted, held out. Settings: config `inference` (config/README.md, "Inference").
 # It always runs on the supplement's model (SUPPLEMENT_DEVICE), whatever `model` says.
 
-INF = RUN["inference"]
+# inference.loo is issue 20's study (inference_loo.smk), not a setting of these rules: left out of their params
+INF = {k: v for k, v in RUN["inference"].items() if k != "loo"}
 INF_CODE = ("analysis/inference",)
-INF_CFG = {k: RUN[k] for k in ("inference", "pulses", "numerics", "stroboscopic", "landscape", "readout")}
+INF_CFG = {"inference": INF, **{k: RUN[k] for k in ("pulses", "numerics", "stroboscopic", "landscape", "readout")}}
 INF_CHUNKS = [str(c) for c in range(INF["predictive"]["chunks"])]
 
 
@@ -71,7 +72,7 @@ rule inference_predict:
     params:
         device=SUPPLEMENT_DEVICE["device"],
         overrides=SUPPLEMENT_DEVICE["device_overrides"],
-        cfg={k: RUN[k] for k in ("inference", "pulses", "numerics", "calibration", "rb", "qpt")},
+        cfg={"inference": INF, **{k: RUN[k] for k in ("pulses", "numerics", "calibration", "rb", "qpt")}},
         settings=DEC,
         chunks=len(INF_CHUNKS),
     log:

@@ -45,3 +45,20 @@ def rb_system_of(snakemake):
 
     coupling = json.loads(Path(snakemake.input.coupling).read_text())["used"]
     return with_coupling(open_system_of(snakemake, snakemake.params.rb["bias_point"]), "qb", "qa", coupling), coupling
+
+
+def inference_problem_of(snakemake):
+    """(inference Problem of the run's training data, device mapping) from the readout stage's tables
+    (inputs ``readout``, ``gates``, ``pulses12``; params ``device``, ``overrides``, ``cfg``)."""
+    import pandas as pd
+
+    from wahwah.analysis.inference import chain_from_tables, problem_from_config
+    from wahwah.config.devicefile import load_device_file
+    from wahwah.physics.device import resolve
+
+    p, i = snakemake.params, snakemake.input
+    raw = load_device_file(p.device, p.overrides)
+    chain = chain_from_tables(resolve(raw, p.cfg["stroboscopic"]["bias_point"]), pd.read_csv(i.readout),
+                              pd.read_csv(i.gates), pd.read_csv(i.pulses12), p.cfg["readout"]["tg_ns"],
+                              p.cfg["numerics"])
+    return problem_from_config(p.cfg, raw, chain), raw

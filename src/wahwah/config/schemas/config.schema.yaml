@@ -689,6 +689,55 @@ properties:
             minItems: 2
             items: {type: number, minimum: 0}
             default: [0.1, 0.2, 0.3, 0.5, 1.0]
+      loo:
+        description: "which training data pin what (issue 20 §1, target `adequacy`, docs/modelling/inference_loo.md): refits with one group of observations left out, a model-discrepancy fit, a finer profile; its fits use `inference.fit`"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled: {type: boolean, default: false, description: "also build the `adequacy` outputs in `rule all` (the default run leaves them to the `adequacy` target)"}
+          groups:
+            description: "groups left out one at a time (wahwah.analysis.inference_loo.GROUPS): fig2 (Fig. 2), figS2 (Fig. S2), figS3 (Fig. S3 and Table S3's notches at bias point 1), bias23 (bias points 2-3), phase_qb (Q_b phases), phase_qa (Q_a phases), beta (Table S3's DRAG beta)"
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [fig2, figS2, figS3, bias23, phase_qb, phase_qa, beta]}
+            default: [fig2, figS2, figS3, bias23, phase_qb, phase_qa, beta]
+          discrepancy:
+            description: "one variance-inflation factor s_g per group, fitted with the couplings: sigma -> s_g sigma, half-normal prior on log s_g (s_g >= 1)"
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              enabled: {type: boolean, default: true, description: "fit the discrepancy variant"}
+              prior_sd_log: {$ref: "#/$defs/positive", default: 1.0, description: "scale tau of the half-normal prior on log s_g (1: an inflation of e = 2.7 is one prior sd)"}
+          predictive:
+            description: "held-out RB/QPT of each variant at reduced counts (common sequences): the posterior mean and `draws` Laplace draws (68 % interval of draw - mean); t_g and the rest from `inference.predictive`"
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              draws: {type: integer, minimum: 2, default: 3, description: "Laplace draws per variant (the interval)"}
+              seed: {type: integer, default: 2020, description: "seed of the draws"}
+              rb_sequences: {type: integer, minimum: 2, default: 16, description: "RB sequences per member (of the RB stage's, an even spread)"}
+              standard_tb_points: {type: integer, minimum: 2, default: 2, description: "first t_b of rb.standard per member (the baselines)"}
+              qpt_sequences: {type: integer, minimum: 1, default: 4, description: "tomography's Q_a sequences per member"}
+              qpt_t_idle_us:
+                description: "tomography's idle times per member (us)"
+                type: array
+                minItems: 2
+                items: {type: number, minimum: 0}
+                default: [0.1, 0.3, 1.0]
+          profile:
+            description: "the posterior's shape: a profile along one parameter over its prior box (the others re-fitted), and a free fit from every other valley it finds"
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              parameter: {type: string, default: lambda2_b, description: "a fitted parameter (inference.parameters)"}
+              points: {type: integer, minimum: 3, default: 9, description: "grid points over centre +- span prior widths (plus the optimum)"}
+              span: {$ref: "#/$defs/positive", default: 3.0, description: "profile over centre +- span prior widths"}
+              max_nfev: {type: integer, minimum: 1, default: 6, description: "least-squares evaluations per profile point (free fits from a valley: 3x)"}
   chip:
     type: object
     additionalProperties: false
