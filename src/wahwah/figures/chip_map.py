@@ -93,10 +93,12 @@ def plot_chip_map(frame: pd.DataFrame, endangered_P2: float, vmin: float = 1e-8)
             ax.plot([x0, x1], [r.carrier_GHz, r.f_GHz], color="0.6", ls=":", lw=0.8)
     for k in names:
         f = levels[(levels.spectator == k) & (levels.transition == "01")].f_GHz
-        ax.plot(x[k], f.iloc[0], marker="v", color="#1f77b4", ms=6, ls="none")
+        ax.plot(x[k], f.iloc[0], marker="v", color="#1f77b4", ms=6, ls="none",
+                label="drive carrier ($f_{01}$)" if k == names[0] else None)
     ax.set_xticks(range(len(names)), names)
     ax.set_xlim(-0.6, len(names) - 0.3)
     ax.set_ylabel("frequency (GHz)")
+    ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.08), frameon=False, fontsize=7)
     ax.set_title(f"frequency plan ({chr(9660)} carrier; red: endangered, P2 > {endangered_P2:g})", fontsize=8)
     leak = frame[frame.layer == "leakage"]
     norm = LogNorm(vmin=vmin, vmax=1.0)
@@ -119,9 +121,9 @@ def plot_chip_map(frame: pd.DataFrame, endangered_P2: float, vmin: float = 1e-8)
         a.set_yticks(range(len(names)), names, fontsize=7)
         a.set_title(FAMILY_LABELS[family], fontsize=8)
         if k % 2 == 0:
-            a.set_ylabel("drive")
+            a.set_ylabel("driven transmon")
         if k // 2 == 1:
-            a.set_xlabel("spectator")
+            a.set_xlabel("spectator transmon")
     fig.colorbar(image, cax=fig.add_subplot(grid[:, 3]), label=r"max$_\phi$ P2 of the spectator (log$_{10}$ in cells)")
     theta = frame.theta.iloc[0]
     fig.suptitle(f"chip collision map, theta = {theta}; grey: the drive itself, or not designed (nobody endangered, "
