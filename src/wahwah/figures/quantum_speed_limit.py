@@ -49,6 +49,8 @@ def plot_quantum_speed_limit(frame: pd.DataFrame, tg_max_ns: float):
         ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
     axes[0][0].set_ylabel(r"shortest $t_g$ (ns)")
     handles, labels = axes[0][0].get_legend_handles_labels()
+    handles.append(plt.Line2D([], [], ls="none", marker="^", mfc="none", mec="0.3", ms=4))
+    labels.append(f"none up to {tg_max_ns:g} ns")
     fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     fig.suptitle(r"shortest $t_g$ with $\max_\phi P_2^b$ and gate error $\leq$ threshold "
                  f"(thresholds {', '.join(f'{t:g}' for t in thresholds)}; triangles: none up to {tg_max_ns:g} ns)",
