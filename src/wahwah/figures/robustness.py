@@ -51,10 +51,10 @@ def plot_robustness(frame: pd.DataFrame, max_P2b: float, delta_error_MHz: float)
     for ax, theta in zip(axes[0], ["pi", "pi/2"]):
         for (family, tg), part in scan[scan.theta == theta].groupby(["family", "tg_ns"], sort=False):
             ax.semilogy(part.delta_error_MHz, np.maximum(part.max_P2b, FLOOR), color=colors[family],
-                        ls=styles[tg], lw=1.2, label=f"{family}, t_g = {tg:g} ns")
+                        ls=styles[tg], lw=1.2, label=f"{family}, $t_g$ = {tg:g} ns")
         ax.axhline(max_P2b, color="k", lw=0.8, ls=":")
         ax.axvspan(-delta_error_MHz, delta_error_MHz, color="0.9", zorder=0)
-        ax.set(xlabel="δ error / 2π (MHz)", ylabel=r"max$_\varphi$ P2b",
+        ax.set(xlabel="δ error / 2π (MHz)", ylabel=r"$\max_\varphi P_2^b$",
                title=f"({'ab'[theta == 'pi/2']}) {THETA_LABELS[theta]} pulses")
     axes[0, 0].legend(fontsize=6, ncol=2)
     labels = list(dict.fromkeys(case_label(r) for _, r in cases.iterrows()))
@@ -67,10 +67,10 @@ def plot_robustness(frame: pd.DataFrame, max_P2b: float, delta_error_MHz: float)
             ax.scatter(xs, np.maximum(part[column], FLOOR), s=10, color=colors[family], marker=THETA_MARKERS[theta],
                        alpha=0.4 + 0.6 * tgs.index(tg) / max(len(tgs) - 1, 1),
                        label=f"{family} {theta}" if tg == tgs[-1] else None)
-    for ax, ylabel, letter in zip(axes[1], [r"max$_\varphi$ P2b", "gate error"], "cd"):
+    for ax, ylabel, letter in zip(axes[1], [r"$\max_\varphi P_2^b$", r"gate error $1 - F$"], "cd"):
         ax.set_yscale("log")
-        ax.set_xticks(range(len(labels)), labels, rotation=60, fontsize=7)
-        ax.set(ylabel=ylabel, title=f"({letter}) per case (shade: t_g = {', '.join(f'{t:g}' for t in tgs)} ns)")
+        ax.set_xticks(range(len(labels)), labels, rotation=90, fontsize=6.5)
+        ax.set(ylabel=ylabel, title=f"({letter}) per case (shade: $t_g$ = {', '.join(f'{t:g}' for t in tgs)} ns)")
     axes[1, 0].axhline(max_P2b, color="k", lw=0.8, ls=":")
     axes[1, 0].legend(fontsize=6)
     fig.tight_layout()
