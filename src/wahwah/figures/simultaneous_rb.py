@@ -51,5 +51,5 @@ def plot_simultaneous_rb(frame: pd.DataFrame, decays: pd.DataFrame):
                             ls=FAMILIES.get(family, (family, "-"))[1], label=f"{protocol}, {family}")
         ax.set_xlabel(r"number of $\pi/2$ pulses $N$")
         ax.set_ylabel(f"fidelity of {k}")
-        ax.legend(fontsize=6, frameon=False, ncol=2)
+        ax.legend(fontsize=6, frameon=False, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.2))
     return fig
