@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wahwah.figures.style import plt, typeset
+from wahwah.figures.style import annotate_apart, plt, typeset
 
 MODEL_STYLE = {"supplement": {"marker": "o", "mfc": "white", "color": "#7f7f7f", "label": "supplement model"},
                "calibrated": {"marker": "s", "color": "#d62728", "label": "calibrated model"}}
@@ -135,11 +135,9 @@ def plot_predictions(data: pd.DataFrame):
     bx.plot(lim, lim, "k:", lw=0.8)
     bx.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper EPS (fraction)", ylabel="model EPS (fraction)",
            title="held-out RB error per step")
-    for r in eps[eps.model == "calibrated"].itertuples():
-        bx.annotate(r.quantity.replace("rb_", "").replace("_", " "), (r.paper_value, r.value), fontsize=6,
-                    xytext=(4, -2 if "leakage" in r.quantity else 3), textcoords="offset points",
-                    va="top" if "leakage" in r.quantity else "bottom")
     fig.tight_layout()
+    annotate_apart(bx, [(r.quantity.replace("rb_", "").replace("_", " "), (r.paper_value, r.value))
+                        for r in eps[eps.model == "calibrated"].itertuples()])
     return fig
 
 

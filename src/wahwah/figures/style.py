@@ -47,7 +47,8 @@ LAYOUT_KEY = "wahwah:layout"
 UNITLESS = [r"fidelit", r"F_", r"\\mathcal\{F\}", r"F_\\mathrm", r"P_", r"P\^", r"population", r"number", r"N_",
             r"A_m", r"\$A\$", r"R_\{pq\}", r"uncertaint", r"repeats", r"\\beta", r"\\lambda", r"ratio", r"log",
             r"density", r"shortfall", r"leakage", r"pull", r"parameter", r"signal", r"envelope", r"\$n\$",
-            r"deviation", r"EPS", r"least squares", r"exact process"]
+            r"deviation", r"EPS", r"least squares", r"exact process", r"1 - F",
+            r"transmon$"]  # the last: a categorical axis of transmons
 
 
 # code names of model parameters and variants -> typeset symbols and words (axes, legends, tick labels)
@@ -70,6 +71,25 @@ def fill_key(filled: str, open_: str, marker: str = "o", color: str = "0.3") -> 
     """Legend proxies that explain filled against open markers (any marker shape of the figure)."""
     return [Line2D([], [], ls="none", marker=marker, color=color, ms=4, label=filled),
             Line2D([], [], ls="none", marker=marker, color=color, mfc="white", ms=4, label=open_)]
+
+
+def annotate_apart(ax, items, fontsize: float = 6, **kw) -> None:
+    """Label points ``items`` = [(text, (x, y)), ...], each at the first offset where it overlaps no earlier label."""
+    renderer = ax.figure.canvas.get_renderer()
+    placed = []
+    offsets = [((4, 3), "left", "bottom"), ((4, -3), "left", "top"), ((-4, 3), "right", "bottom"),
+               ((-4, -3), "right", "top"), ((4, 10), "left", "bottom"), ((4, -10), "left", "top")]
+    for text, xy in items:
+        for off, ha, va in offsets:
+            t = ax.annotate(text, xy, xytext=off, textcoords="offset points", fontsize=fontsize, ha=ha, va=va, **kw)
+            box = t.get_window_extent(renderer)
+            if not any(_overlap(box, other) for other in placed):
+                break
+            t.remove()
+        else:
+            t = ax.annotate(text, xy, xytext=offsets[0][0], textcoords="offset points", fontsize=fontsize, **kw)
+            box = t.get_window_extent(renderer)
+        placed.append(box)
 
 
 def panel_letter(ax, letter: str, **kw) -> None:
