@@ -99,6 +99,9 @@ def test_inflation_is_one_for_a_consistent_group_and_what_its_chi2_asks_for_a_sh
     consistent = loo.Inflated(linear(), tau)
     res = loo.refit(consistent, SETTINGS, np.zeros(len(consistent.names)), log=lambda *_: None, global_stage=False)
     assert np.exp(res["mean"][2:]) == pytest.approx(1.0, abs=0.02)  # every group fits: no inflation
+    _, cov = loo.laplace(consistent, {**res["best"], "jac": loo.forward_jacobian(consistent, res["best"]["z"])})
+    assert np.all(np.sqrt(np.diag(cov))[2:] <= tau * 1.001)  # on the bound the data add curvature, never remove it
+    assert np.all(np.sqrt(np.diag(cov))[2:] > 0.5 * tau)  # and the prior's own curvature is kept
     shifted = loo.Inflated(linear({"phase_qb_wahwah_pi_deg": 8.0, "phase_qb_wahwah_pi2_deg": -8.0}), tau)
     res = loo.refit(shifted, SETTINGS, np.zeros(len(shifted.names)), log=lambda *_: None, global_stage=False)
     k = shifted.groups.index("phase_qb")

@@ -369,6 +369,20 @@ figures:
       over the idle grid, one histogram per scenario, with the percentile at which the paper's
       "indistinguishable" (zero, black line) falls.
 
+  inference_loo:
+    shows: which training group pins which coupling, what each needs, and what the held-out numbers do
+    caption: >-
+      Leave one group out and model discrepancy (issue 20). Rows: the inference stage's fit to every
+      training group (red squares), refits with one group left out (blue circles) and the fit with one
+      variance-inflation factor per group (green diamonds). First six panels: each coupling's posterior
+      mean and 1 sd (Laplace) against its prior (grey band, centre and 1 sd). Next seven: the held-out RB
+      and QPT numbers at each variant's posterior mean with the 68 % range of a few posterior draws, at
+      reduced counts (the same sequences for every variant; dashed, the paper). Then the dropped group's
+      chi-squared at the variant's posterior mean (a prediction; bars, the number of its observations),
+      the inflation each group needs (log axis; 1 = none), and the profile of the negative log posterior
+      along the profiled coupling (others re-fitted) with the free fit from a side valley (triangle).
+      Nothing held out enters a fit or the choice of the default model.
+
 tables:  # name -> what the table holds (a few words)
   scorecard: "every number the paper quotes beside the simulated one"
   gates: "calibrated A_θ, β, gate error and leakage of every gate"
@@ -399,3 +413,4 @@ tables:  # name -> what the table holds (a few words)
   alt_drag_anatomy: "the alternating-DRAG error of Q_b split into its parts, one row per number"
   qpt_distribution: "QPT repeated with fresh seeds: F_gate and its difference to true idling per repeat, t_i, estimator"
   qpt_distribution_summary: "the difference's distribution per scenario: median, 2.5/97.5 %, percentile of zero, null"
+  inference_loo: "per variant (all groups, one left out, discrepancy): posterior, dropped-group chi-squared, inflations, held-out predictions"

@@ -131,6 +131,13 @@ def refit(problem, settings: dict, warm_z: np.ndarray | None, costs=None, log=pr
     return {**(result or {}), "best": best, "fits": fits, "mean": mean, "cov": cov, "importance": check}
 
 
+def forward_jacobian(problem, z: np.ndarray, step: float = 1e-4) -> np.ndarray:
+    """Jacobian of ``problem.residuals`` at ``z`` by forward differences (valid on a lower bound)."""
+    z = np.asarray(z, float)
+    r0 = problem.residuals(z)
+    return np.stack([(problem.residuals(z + step * e) - r0) / step for e in np.eye(len(z))], axis=1)
+
+
 def chi2(problem: Problem, values: dict[str, float], names) -> float:
     """Sum of squared pulls of observations ``names`` of ``problem`` given model ``values`` (nominal sigmas)."""
     index = [problem.observations.index(n) for n in names]
@@ -197,6 +204,8 @@ def fit_variant(full: Problem, variant: str, settings: dict, tau: float, warm_z:
             start = None if warm_z is None else np.concatenate([warm_z, np.full(len(problem.groups), 0.1)])
             # no importance check: the log inflations sit on their bound (0), where the Gaussian is cut
             res = refit(problem, settings, start, costs, log, global_stage=warm_z is None, importance=False)
+            # the least-squares Jacobian drops the columns of parameters on a bound: recompute it one-sided
+            res["mean"], res["cov"] = laplace(problem, {**res["best"], "jac": forward_jacobian(problem, res["best"]["z"])})
             sd_u = np.sqrt(np.diag(res["cov"]))[p:]
             inflation = {g: {"s": float(np.exp(res["mean"][p + k])), "log_s": float(res["mean"][p + k]),
                              "log_s_sd": float(sd_u[k])} for k, g in enumerate(problem.groups)}

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from matplotlib.ticker import MaxNLocator
+from matplotlib.ticker import MaxNLocator, NullFormatter
 
 from wahwah.figures.style import plt, typeset
 
@@ -120,6 +120,7 @@ def plot_loo(data: pd.DataFrame):
             ax.set_yticks(yy, list(d.label), fontsize=7)
             ax.set_ylim(len(d) - 0.5, -0.5)
             ax.set_xscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())
             ax.set_xlim(0.8, INFLATION_CAP * 1.25)
             ax.set_xlabel(f"inflation $s_g$ of the sigmas (ratio; bars cut at {INFLATION_CAP:g})", fontsize=8)
             continue
@@ -137,6 +138,7 @@ def plot_loo(data: pd.DataFrame):
                         label="number of dropped observations")[0]
             handles.setdefault(h.get_label(), h)
             ax.set_xscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())
             ax.set_xlabel(r"dropped group's $\chi^2$, predicted (number)", fontsize=8)
         else:
             ref = d.reference.iloc[0]
