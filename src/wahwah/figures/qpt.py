@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from wahwah.figures.style import fill_key, panel_letter, typeset
+from wahwah.figures.style import fill_key, panel_letter
 
 STYLE = {("true_idle", "none"): ("true idling", "#1f77b4", "o"),
          ("drag_rb", None): ("$Q_a$ DRAG RB", "#d62728", "v"),
