@@ -32,7 +32,8 @@ figures:
       Closed-system simulation of both transmons ({levels} levels each) sharing the feedline, so the
       Q_a carrier also drives Q_b's 1-2 transition δ away; fourth-order Magnus propagation, step
       {dt} ns. The paper's claims (DRAG leaks about half of Q_b's excited population to its level 2,
-      Wah-Wah returns it) are the scorecard rows citing Fig. 2.
+      Wah-Wah returns it) are the scorecard rows citing Fig. 2. Panels (b)-(d) as the paper's; its
+      pulse-sequence schematic (a) is omitted.
 
   fig3:
     label: Fig. 3
@@ -75,6 +76,7 @@ figures:
       (t_g = {strobe_tg} ns, t_b = {strobe_tb} ns, bias point {strobe_bias}): Q_a's levels (top; DRAG
       dashed, Wah-Wah solid) and Q_b's under Q_a DRAG (middle) and Wah-Wah (bottom). Same closed-system
       simulation as Fig. 2; the final Q_b level-2 populations are the scorecard rows citing Fig. S2.
+      Panels (a) and (b) are the paper's; the Q_a panel above them is not in its figure.
 
   figS3:
     label: Fig. S3
