@@ -120,7 +120,7 @@ def plot_predictions(data: pd.DataFrame):
     # the y axis is inverted: "bottom" puts a label above the line, "top" below it
     ax.text(12.3, train_end - 0.15, ROLE_LABEL["train"], ha="right", va="bottom", fontsize=7)
     ax.text(12.3, train_end + 0.15, ROLE_LABEL["held_out"], ha="right", va="top", fontsize=7)
-    ax.set_yticks(range(len(names)), names, fontsize=7)
+    ax.set_yticks(range(len(names)), [n.replace("_", " ") for n in names], fontsize=7)
     ax.invert_yaxis()
     ax.set_xlim(-12.5, 12.5)
     ax.set_xlabel(r"pull: (model $-$ paper) / paper's uncertainty (clipped at $\pm$12)")
@@ -132,7 +132,8 @@ def plot_predictions(data: pd.DataFrame):
         if model == "calibrated":
             bx.vlines(d.paper_value, d.ci68_low, d.ci68_high, color=style["color"], lw=1)
     lim = [2e-3, 0.3]
-    bx.plot(lim, lim, "k:", lw=0.8)
+    bx.plot(lim, lim, "k:", lw=0.8, label="model = paper")
+    bx.legend(frameon=False, fontsize=7, loc="upper left")
     bx.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper EPS (fraction)", ylabel="model EPS (fraction)",
            title="held-out RB error per step")
     fig.tight_layout()
