@@ -301,7 +301,7 @@ properties:
               EPS: a points x points grid of +-span_deg around the exact closed-system phases on the noiseless
               model, Nelder-Mead on it, then Nelder-Mead on the full model
             properties:
-              span_deg: {type: number, exclusiveMinimum: 0, maximum: 180, default: 30.0}
+              span_deg: {type: number, exclusiveMinimum: 0, maximum: 180, default: 30.0, description: "half-width of the grid around the exact phases (deg)"}
               points: {type: integer, minimum: 1, default: 5, description: grid points per phase (1 - no grid)}
               closed_evaluations: {type: integer, minimum: 0, default: 30,
                                    description: Nelder-Mead evaluations on the noiseless model}
@@ -327,8 +327,8 @@ properties:
               the crossed design: every one of qa_sequences Q_a sequences with every one of qb_sequences Q_b
               sequences (taken evenly over the RB stage's), for the shares of the spread each carries
             properties:
-              qa_sequences: {type: integer, minimum: 2, default: 8}
-              qb_sequences: {type: integer, minimum: 2, default: 8}
+              qa_sequences: {type: integer, minimum: 2, default: 8, description: "Q_a sequences of the crossed design"}
+              qb_sequences: {type: integer, minimum: 2, default: 8, description: "Q_b sequences of the crossed design"}
   qpt:
     type: object
     additionalProperties: false
@@ -779,12 +779,12 @@ properties:
             default: {}
             description: coarse (A_m, f_m) grid of each drive's single-modulation Wah-Wah search (calibrated once per drive and theta)
             properties:
-              Am_min: {type: number, default: -1.0}
-              Am_max: {type: number, default: 1.0}
-              n_Am: {type: integer, minimum: 3, default: 9}
-              fm_min_MHz: {type: number, minimum: 0, default: 0.0}
-              fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 150.0}
-              n_fm: {type: integer, minimum: 2, default: 9}
+              Am_min: {type: number, default: -1.0, description: "lowest A_m of the grid"}
+              Am_max: {type: number, default: 1.0, description: "highest A_m of the grid"}
+              n_Am: {type: integer, minimum: 3, default: 9, description: "A_m points (the grid must contain A_m = 0)"}
+              fm_min_MHz: {type: number, minimum: 0, default: 0.0, description: "lowest omega_m / 2pi of the grid"}
+              fm_max_MHz: {type: number, exclusiveMinimum: 0, default: 150.0, description: "highest omega_m / 2pi of the grid"}
+              n_fm: {type: integer, minimum: 2, default: 9, description: "omega_m points"}
           optimiser_starts: {type: integer, minimum: 1, default: 1, description: grid valleys refined by Nelder-Mead per single-spectator Wah-Wah}
           optimiser_max_evals: {type: integer, minimum: 1, default: 60, description: objective evaluations per start of the single-spectator search}
           multi_valleys: {type: integer, minimum: 1, default: 2, description: "grid valleys per spectator combined (with its optimum) into the multi-modulation seeds: (multi_valleys + 1)^n"}
