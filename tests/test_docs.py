@@ -70,7 +70,11 @@ def test_reference_rows_carry_schema_facts():
     assert "<= 8" in levels["allowed"]
     assert rows["stroboscopic.pulse_parameters"]["allowed"] == "`paper`, `calibrated`"
     assert rows["device"]["required"] and rows["device"]["description"]
-    assert "(no description)" in schema_reference.render("config")  # rows without one say so
+
+
+def test_a_key_without_a_description_says_so(monkeypatch):
+    monkeypatch.setattr(schema_reference, "load", lambda name: {"properties": {"t_ns": {"type": "number", "default": 1}}})
+    assert "| `t_ns` | number | ns | `1` |  | (no description) |" in schema_reference.render("config")
 
 
 def toctree_entries(page: Path) -> list[str]:

@@ -7,6 +7,7 @@ $defs:
   positive: {type: number, exclusiveMinimum: 0}
   transmon:
     type: object
+    description: "one transmon (under bias_points.<n>: its values at that bias point, merged onto transmons.<name>)"
     additionalProperties: false
     properties:
       f01_GHz: {$ref: "#/$defs/positive", description: "0-1 transition frequency"}
@@ -72,6 +73,7 @@ properties:
     patternProperties:
       "^[0-9]+$":
         type: object
+        description: "one bias point (an integer): per transmon the values that differ there"
         additionalProperties: {$ref: "#/$defs/transmon"}
     additionalProperties: false
   drives:
