@@ -204,3 +204,10 @@ def test_docstrings_render_without_warnings():
                             if int(m["level"]) >= Reporter.WARNING_LEVEL]
                 problems += [f"{label}: {m.astext()[:120]}" for m in messages]
     assert not problems, "\n".join(problems[:20])
+
+
+@pytest.mark.parametrize("name", sorted(schema_reference.PAGES))
+def test_every_schema_key_has_a_description(name):
+    """The reference is the keys' documentation: a new key comes with its `description:` in the schema."""
+    missing = [r["path"] for r in schema_reference.keys(schema_reference.load(name)) if not r["description"]]
+    assert not missing, f"src/wahwah/config/schemas/{name}.schema.yaml: keys without a description: {missing}"
