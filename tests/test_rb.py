@@ -145,3 +145,40 @@ def test_virtual_z_compensation_helps_qb_under_qa_wahwah(wahwah_case):
     off = simulate_rb(system, seqs, pairs, 20.0, points, {}, order=("qa", "qb")).fidelity("qb").mean(axis=0)
     assert on[-1] > off[-1] + 0.05
     assert np.all(on[1:] >= off[1:] - 0.01)
+
+
+def _direct_recoveries(s, seed: int, n_half: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The slow direct path: the ideal state vector gate by gate, one recovery draw at a time (the RNG
+    stream continues after the trains' and Paulis' draws: ``n_half`` half-pulse draws, then the Paulis)."""
+    from wahwah.experiments.rb_sequences import HALF_CHOICES, ideal_gate
+
+    rng = np.random.default_rng(seed)
+    rng.choice(4, size=(n_half, s.n_max + 1))
+    probs = np.array([c[3] for c in PAULI_SETS[s.pauli_set]])
+    rng.choice(len(probs), size=s.pauli_code.shape, p=probs)
+    options = [(c, phase_of(c, a, g)) for c, a, g in HALF_CHOICES]
+    code, phase, level = (np.zeros(s.pauli_code.shape, t) for t in (int, float, int))
+    for q in range(s.n_sequences):
+        psi = np.array([1.0, 0.0], dtype=complex)
+        for k in range(s.n_max + 1):
+            if k > 0 and abs(abs(psi[0]) ** 2 - 0.5) < 0.25:
+                poles = [o for o in options if abs(abs((ideal_gate(*o, np.pi / 2) @ psi)[0]) ** 2 - 0.5) > 0.25]
+                code[q, k], phase[q, k] = poles[rng.integers(len(poles))]
+            end = ideal_gate(code[q, k], phase[q, k], np.pi / 2) @ psi if k > 0 else psi
+            level[q, k] = int(abs((ideal_gate(s.pauli_code[q, k], s.pauli_phase[q, k], np.pi) @ end)[1]) ** 2 > 0.5)
+            if k > 0:
+                psi = ideal_gate(s.half_code[q, k], s.half_phase[q, k], np.pi / 2) @ psi
+            psi = ideal_gate(s.pauli_code[q, k], s.pauli_phase[q, k], np.pi) @ psi
+    return code, phase, level
+
+
+@pytest.mark.parametrize("pauli_set", list(PAULI_SETS))
+def test_pole_tracked_recoveries_equal_the_direct_state_vector_path(pauli_set):
+    """draw_sequences tracks the ideal state as a pole for all sequences at once; its recoveries, their
+    random choices (same RNG stream) and the ideal levels equal a gate-by-gate state-vector tracking."""
+    s = draw_sequences("qb", pauli_set, 30, 3, 4, 77)
+    code, phase, level = _direct_recoveries(s, 77, 3)
+    np.testing.assert_array_equal(s.recovery_code, code)
+    np.testing.assert_array_equal(s.recovery_phase, phase)
+    np.testing.assert_array_equal(s.ideal_level, level)
+    assert (code == PULSE).any() and (code == IDENTITY)[:, 1:].any()  # both kinds of recovery occur

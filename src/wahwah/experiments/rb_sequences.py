@@ -101,43 +101,64 @@ class Sequences:
                                                 if isinstance(v, np.ndarray)}})
 
 
-def _draw(rng: np.random.Generator, choices: list, size) -> tuple[np.ndarray, np.ndarray]:
-    """(gate codes, phases) drawn from ``choices`` (with probabilities as 4th entries, else uniform)."""
+# The ideal state is always one of six poles (Clifford gates map poles to poles): +z (level 0), -z
+# (level 1), +x, -x, +y, -y, as qubit kets.
+_H = 1 / np.sqrt(2)
+_POLES = np.array([[1, 0], [0, 1], [_H, _H], [_H, -_H], [_H, 1j * _H], [_H, -1j * _H]], dtype=complex)
+
+
+def _pole_table(gates: list[tuple[int, float]], theta: float) -> np.ndarray:
+    """Image pole (G, 6) of each pole under each gate (code, phase) of angle ``theta``."""
+    out = np.zeros((len(gates), 6), dtype=int)
+    for g, (code, phase) in enumerate(gates):
+        overlap = np.abs(_POLES.conj() @ (ideal_gate(code, phase, theta) @ _POLES.T)) ** 2
+        out[g] = overlap.argmax(axis=0)
+    return out
+
+
+def _draw(rng: np.random.Generator, choices: list, size) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(choice index, gate codes, phases) drawn from ``choices`` (with probabilities as 4th entries, else
+    uniform)."""
     probs = np.array([c[3] for c in choices]) if len(choices[0]) == 4 else None
     idx = rng.choice(len(choices), size=size, p=probs)
-    return np.array([c[0] for c in choices])[idx], np.array([phase_of(*c[:3]) for c in choices])[idx]
+    return idx, np.array([c[0] for c in choices])[idx], np.array([phase_of(*c[:3]) for c in choices])[idx]
 
 
 def draw_sequences(transmon: str, pauli_set: str, n_max: int, trains: int, randomisations: int,
                    seed: int) -> Sequences:
-    """Sequences of ``transmon`` (trains x randomisations of them), reproducible from ``seed``."""
+    """Sequences of ``transmon`` (trains x randomisations of them), reproducible from ``seed``.
+
+    The ideal state is tracked as a pole (tables of each gate's pole map), all sequences at once; the
+    recovery's random choice between the two pi/2 pulses that reach a pole is drawn in sequence order
+    (sequence by sequence, N by N), one draw per data point whose state lies on the equator.
+    """
     rng = np.random.default_rng(seed)
-    h_code, h_phase = _draw(rng, HALF_CHOICES, (trains, n_max + 1))
-    p_code, p_phase = _draw(rng, PAULI_SETS[pauli_set], (trains * randomisations, n_max + 1))
+    h_idx, h_code, h_phase = _draw(rng, HALF_CHOICES, (trains, n_max + 1))
+    p_choices = PAULI_SETS[pauli_set]
+    p_idx, p_code, p_phase = _draw(rng, p_choices, (trains * randomisations, n_max + 1))
     train = np.repeat(np.arange(trains), randomisations)
-    h_code, h_phase = h_code[train], h_phase[train]
+    h_idx, h_code, h_phase = h_idx[train], h_code[train], h_phase[train]
     n = len(train)
-    r_code = np.zeros((n, n_max + 1), dtype=int)
-    r_phase = np.zeros((n, n_max + 1))
-    level = np.zeros((n, n_max + 1), dtype=int)
     half_options = [(c, phase_of(c, a, s)) for c, a, s in HALF_CHOICES]
-    for s in range(n):
-        psi = np.array([1.0, 0.0], dtype=complex)  # after the prefix of the data point at N
-        for k in range(n_max + 1):
-            if k > 0:
-                if abs(abs(psi[0]) ** 2 - 0.5) > 0.25:
-                    r_code[s, k] = IDENTITY
-                else:
-                    poles = [(c, ph) for c, ph in half_options
-                             if abs(abs((ideal_gate(c, ph, np.pi / 2) @ psi)[0]) ** 2 - 0.5) > 0.25]
-                    r_code[s, k], r_phase[s, k] = poles[rng.integers(len(poles))]
-            end = ideal_gate(r_code[s, k], r_phase[s, k], np.pi / 2) @ psi if k > 0 else psi
-            end = ideal_gate(p_code[s, k], p_phase[s, k], np.pi) @ end
-            level[s, k] = int(abs(end[1]) ** 2 > 0.5)
-            if k > 0:
-                psi = ideal_gate(h_code[s, k], h_phase[s, k], np.pi / 2) @ psi
-            psi = ideal_gate(p_code[s, k], p_phase[s, k], np.pi) @ psi
-    return Sequences(transmon, pauli_set, p_code, p_phase, h_code, h_phase, r_code, r_phase, level,
+    half_map = _pole_table(half_options, np.pi / 2)
+    pauli_map = _pole_table([(c[0], phase_of(*c[:3])) for c in p_choices], np.pi)
+    pole = np.zeros((n, n_max + 1), dtype=int)  # the state after the prefix of the data point at N
+    for k in range(n_max):
+        now = pole[:, k] if k == 0 else half_map[h_idx[:, k], pole[:, k]]
+        pole[:, k + 1] = pauli_map[p_idx[:, k], now]
+    # recovery: identity at a pole; on the equator one of the two pi/2 pulses that reach a pole
+    reaching = [[o for o in range(4) if half_map[o, q] < 2] for q in range(6)]
+    equator = pole >= 2
+    equator[:, 0] = False
+    where = np.nonzero(equator)  # row-major: sequence by sequence, N by N, as drawn one at a time
+    pick = np.array([rng.integers(2) for _ in range(len(where[0]))], dtype=int)
+    option = np.full((n, n_max + 1), -1)
+    option[where] = np.array([reaching[q][c] for q, c in zip(pole[where], pick)], dtype=int)
+    r_code = np.where(option >= 0, np.array([o[0] for o in half_options])[option], IDENTITY)
+    r_phase = np.where(option >= 0, np.array([o[1] for o in half_options])[option], 0.0)
+    end = np.where(option >= 0, half_map[np.maximum(option, 0), pole], pole)
+    level = (pauli_map[p_idx, end] == 1).astype(int)
+    return Sequences(transmon, pauli_set, p_code, p_phase, h_code, h_phase, r_code.astype(int), r_phase, level,
                      train, np.tile(np.arange(randomisations), trains))
 
 
