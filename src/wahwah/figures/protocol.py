@@ -53,7 +53,7 @@ def plot(data: pd.DataFrame):
             pct = percentile_of(d[d.model == estimator].eps, paper)
             ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{100 * x:.3g}"))
             where = f"{MODEL_NAMES.get(device_model, device_model)}\n" if len(models) > 1 else ""
-            ax.set_title(f"{TITLES.get(case, case)}\n{where}paper at {pct:.0f}th percentile", fontsize=7.5)
+            ax.set_title(f"{TITLES.get(case, case)}\n{where}paper at percentile {pct:.0f}", fontsize=7.5)
             ax.set_xlabel("fitted EPS (%)")
         row[0].set_ylabel("repeats")
     handles = [Patch(color=COLORS["leakage"], alpha=0.6, label="leakage form"),

@@ -90,7 +90,7 @@ def plot(data: pd.DataFrame):
         r = grid[(grid.scenario == k[0]) & (grid.parameters == k[1])].dF_gate_vs_idle
         m, lo, hi = (f"{100 * x:.2f}".replace("-", "\u2212") for x in (r.median(), r.quantile(0.025), r.quantile(0.975)))
         return (f"{LABELS.get(k, k)}: mean over $t_i$ {m} % [{lo}, {hi}];\n"
-                f"  0 at the {g0.sampling_percentile.get(k, np.nan):.0f}th percentile")
+                f"  0 at percentile {g0.sampling_percentile.get(k, np.nan):.0f}")
 
     handles = [Patch(color=COLORS.get(k, "0.4"), alpha=0.55, label=label(k)) for k in keys]
     handles += [Line2D([], [], color="0.3", marker="o", ms=3, lw=1, label="median over repeats"),
