@@ -12,6 +12,7 @@ from __future__ import annotations
 import fcntl
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -76,7 +77,10 @@ def running_job(pid: int, script: str) -> bool:
 
 def start_and_wait_for_job(workdir: Path, *targets: str, script: str, **popen) -> subprocess.Popen:
     """Start the README's command; return once a job of ``script`` is running (so a signal lands mid-job)."""
-    proc = subprocess.Popen(readme_command(*targets), cwd=workdir, start_new_session=True, **popen)
+    # SIGINT as a terminal delivers it: a shell starts background jobs with SIGINT ignored, and an ignored
+    # signal stays ignored in every child (Python then installs no KeyboardInterrupt handler)
+    proc = subprocess.Popen(readme_command(*targets), cwd=workdir, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL), **popen)
     deadline = time.monotonic() + 900
     while not running_job(proc.pid, script):
         if proc.poll() is not None or time.monotonic() > deadline:

@@ -16,8 +16,8 @@ from smoke import (content_files, copy_workflow, descendants, interrupted_run, r
                    start_and_wait_for_job)
 
 # a slice of the DAG with tables, NPZ arrays and JSON sidecars: device model, gates, superoperators, a landscape
-# and the optimum read from it (a job that can only start after the landscape job: Snakemake lets a running
-# job finish after SIGINT, so the interrupted run must have work left that it never starts)
+# and the optimum read from it (a job that can only start after the landscape job: the interrupted run has
+# work left that it never starts, however Snakemake treats the job that runs when the signal lands)
 TARGETS = ("results/device/bias1.json", "results/superops/bias1.csv", "results/landscape/bias1_tg16_pi.npz",
            "results/landscape/optimum_bias1_tg16_pi.csv")
 JOB = "landscape"  # the signal lands while a landscape job runs (seconds long, writes an NPZ)
