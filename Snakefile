@@ -31,6 +31,13 @@ include: "workflow/rules/speed_map.smk"
 include: "workflow/rules/scorecard.smk"
 include: "workflow/rules/beyond.smk"
 include: "workflow/rules/chip.smk"
+
+
+# every stage has added to PROTOCOL_FULL (the target `protocol`); the report reads ALL_TARGETS
+if PROTO["full"]["enabled"]:
+    ALL_TARGETS.extend(PROTOCOL_FULL)
+
+
 include: "workflow/rules/report.smk"
 
 
@@ -42,10 +49,6 @@ rule protocol:
 
 localrules:
     protocol,
-
-
-if PROTO["full"]["enabled"]:
-    ALL_TARGETS.extend(PROTOCOL_FULL)
 
 
 rule all:
