@@ -43,6 +43,21 @@ def test_single_figure_builds_only_what_it_needs_with_the_full_builds_bytes(tmp_
     assert len(mine) > 5 and not [k for k, v in mine.items() if full.get(k) != v]
 
 
+def _keys(value) -> set:
+    if isinstance(value, dict):
+        return set(value) | set().union(*map(_keys, value.values()))
+    return set().union(*map(_keys, value)) if isinstance(value, list) else set()
+
+
+def test_artifacts_hold_no_wall_clock_times(smoke_build):
+    """Same config, same bytes (issue 25): no JSON artifact or sidecar records how long its job took."""
+    import json
+
+    timed = {path: sorted(_keys(json.loads(data)) & {"seconds", "elapsed", "wall_time", "duration_s"})
+             for path, data in content_files(smoke_build).items() if path.endswith(".json")}
+    assert {p: k for p, k in timed.items() if k} == {}
+
+
 def test_full_build_then_nothing_to_do(smoke_build):
     workdir = smoke_build
     for name in ("fig1", "fig2", "figS2"):
