@@ -129,3 +129,23 @@ def smoke_build(pytestconfig):
     Tests read it; a test that changes it works on a copy (``smoke.copy_build``).
     """
     return shared_build(_smoke_base(pytestconfig))
+
+
+def config_error(tmp_path, base: dict, change: dict, check) -> str:
+    """The ConfigError message of the run config ``base`` (config.yaml) with ``change`` (user.yaml) on top:
+    validated, then ``check(run, files)``; fails the test if nothing is refused."""
+    import copy
+
+    import yaml
+
+    from wahwah.config.configtools import ConfigError, deep_merge
+    from wahwah.config.runconfig import validate_run_config
+
+    files = [tmp_path / "config.yaml", tmp_path / "user.yaml"]
+    files[0].write_text(yaml.safe_dump(base))
+    files[1].write_text(yaml.safe_dump(change))
+    with pytest.raises(ConfigError) as err:
+        run, _ = validate_run_config(deep_merge(copy.deepcopy(base), change), list(map(str, files)))
+        check(run, list(map(str, files)))
+    return str(err.value)
+

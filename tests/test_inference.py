@@ -1,7 +1,6 @@
 """The inference stage: parameters as device edits, the training observables' physics, the measurement
 chain, the fit (it recovers parameters it generated data with), the held-out firewall and bad input."""
 
-import copy
 
 import numpy as np
 import pandas as pd
@@ -11,7 +10,7 @@ import yaml
 from wahwah.analysis.inference import (HELD_OUT_PREFIXES, MeasurementChain, Problem, check_config, check_held_out,
                                        fit, importance_check, measured_values)
 from wahwah.analysis.predictions import HELD_OUT, eps_rows, held_out_models, held_out_values, members, partition
-from wahwah.config.configtools import ConfigError, deep_merge
+from wahwah.config.configtools import deep_merge
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.runconfig import validate_run_config
 from wahwah.experiments.observables import (OBSERVABLES, Setup, induced_phase_rad, procedure_ends, simulate,
@@ -24,7 +23,7 @@ from wahwah.physics.parameters import PARAMETERS, supplement_values, with_parame
 from wahwah.physics.propagate import pulse_propagator
 from wahwah.physics.pulses import Shape
 
-from conftest import DEVICE_FILE, ROOT
+from conftest import DEVICE_FILE, ROOT, config_error
 
 BASE = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 BASE["device"] = str(DEVICE_FILE)
@@ -178,14 +177,8 @@ def test_held_out_quantities_never_enter_the_fit(run_raw):
     ({"inference": {"predictive": {"rb_sequences": 400}}}, "inference.predictive.rb_sequences", "exceeds"),
 ])
 def test_bad_inference_config_names_file_and_key(tmp_path, change, key, allowed):
-    base, user = tmp_path / "config.yaml", tmp_path / "user.yaml"
-    base.write_text(yaml.safe_dump(BASE))
-    user.write_text(yaml.safe_dump(change))
-    merged = deep_merge(copy.deepcopy(BASE), change)
-    with pytest.raises(ConfigError) as err:
-        run, _ = validate_run_config(merged, [str(base), str(user)])
-        check_config(run, [str(base), str(user)])
-    assert "user.yaml" in str(err.value) and key in str(err.value) and allowed in str(err.value)
+    msg = config_error(tmp_path, BASE, change, check_config)
+    assert "user.yaml" in msg and key in msg and allowed in msg
 
 
 def test_held_out_values_and_members():

@@ -1,7 +1,6 @@
 """Issue 20 §1: the group table, leave-one-group-out and discrepancy fits against closed forms on a
 linear-Gaussian problem, the training-only choice of the default model, the held-out firewall, bad input."""
 
-import copy
 import dataclasses
 import inspect
 import re
@@ -13,11 +12,9 @@ import yaml
 from wahwah.analysis import inference_loo as loo
 from wahwah.analysis.inference import HELD_OUT_PREFIXES, Problem
 from wahwah.analysis.predictions import HELD_OUT
-from wahwah.config.configtools import ConfigError, deep_merge
-from wahwah.config.runconfig import validate_run_config
 from wahwah.experiments.observables import OBSERVABLES
 
-from conftest import DEVICE_FILE, ROOT
+from conftest import DEVICE_FILE, ROOT, config_error
 
 BASE = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 BASE["device"] = str(DEVICE_FILE)
@@ -155,12 +152,5 @@ def test_profile_valleys():
     ({"inference": {"loo": {"discrepancy": {"prior_sd_log": 0}}}}, "inference.loo.discrepancy.prior_sd_log", ""),
 ])
 def test_bad_loo_config_names_file_and_key(tmp_path, change, key, allowed):
-    base, user = tmp_path / "config.yaml", tmp_path / "user.yaml"
-    base.write_text(yaml.safe_dump(BASE))
-    user.write_text(yaml.safe_dump(change))
-    merged = deep_merge(copy.deepcopy(BASE), change)
-    with pytest.raises(ConfigError) as err:
-        run, _ = validate_run_config(merged, [str(base), str(user)])
-        loo.check_config(run, [str(base), str(user)])
-    msg = str(err.value)
+    msg = config_error(tmp_path, BASE, change, loo.check_config)
     assert "user.yaml" in msg and key in msg and allowed in msg and "\n" not in msg
