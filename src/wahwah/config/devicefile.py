@@ -51,6 +51,13 @@ def _check_structure(raw: dict, path: str) -> None:
         if name not in raw["drives"]:
             _fail(path, f"drives.{name}", "missing: every transmon has a drive; allowed: {} (couplings from "
                   "the Rabi ratios) or {couplings: ...}")
+    for drive, table in raw.get("extensions", {}).get("coupling_slopes_per_GHz", {}).items():
+        key = f"extensions.coupling_slopes_per_GHz.{drive}"
+        if drive not in raw["drives"]:
+            _fail(path, key, f"no drive of that name; allowed: {list(raw['drives'])}")
+        for k in table:
+            if k not in names:
+                _fail(path, f"{key}.{k}", f"no transmon of that name; allowed: {names}")
 
 
 def _check_physics(raw: dict, path: str) -> None:

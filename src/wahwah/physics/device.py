@@ -5,7 +5,7 @@ Frequencies in the file are in GHz/MHz; the model works in rad/ns (``2*pi*GHz``)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -61,6 +61,29 @@ class Transmon:
 
 
 @dataclass(frozen=True)
+class Extensions:
+    """Physics beyond the supplement's model (device file ``extensions``; defaults: none of it).
+
+    bus_coupling_MHz: J/2pi of the Q_a-Q_b exchange through the bus; line_bandwidth_MHz (None: no line
+    distortion), line_filter, line_sample_rate_GSps: the drive line as the AWG model plays it;
+    coupling_slopes_per_GHz: drive -> transmon -> d lambda_l / d f (1/GHz) at the carrier.
+    """
+
+    bus_coupling_MHz: float = 0.0
+    line_bandwidth_MHz: float | None = None
+    line_filter: str = "first_order"
+    line_sample_rate_GSps: float = 1.2
+    coupling_slopes_per_GHz: dict = field(default_factory=dict)
+
+    @property
+    def active(self) -> tuple[str, ...]:
+        """Names of the switches that differ from the supplement's model."""
+        return tuple(n for n, on in (("bus", self.bus_coupling_MHz != 0), ("line", self.line_bandwidth_MHz is not None),
+                                     ("slopes", any(any(v) for t in self.coupling_slopes_per_GHz.values()
+                                                    for v in t.values()))) if on)
+
+
+@dataclass(frozen=True)
 class Device:
     """The transmons at one bias point and the couplings of each drive carrier to every transmon.
 
@@ -72,6 +95,7 @@ class Device:
     transmons: dict
     couplings: dict
     source: str = ""
+    extensions: Extensions = field(default_factory=Extensions)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -143,7 +167,7 @@ def resolve(raw: dict, bias_point: int, source: str = "") -> Device:
     for drive in raw["drives"]:
         table = raw["drives"][drive].get("couplings")
         couplings[drive] = table if table else derived_couplings(transmons)
-    return Device(raw["name"], int(bias_point), transmons, couplings, source)
+    return Device(raw["name"], int(bias_point), transmons, couplings, source, Extensions(**raw.get("extensions", {})))
 
 
 def load_device(path: str | Path, bias_point: int, overrides: dict | None = None) -> Device:

@@ -80,3 +80,48 @@ properties:
     type: object
     description: one drive per transmon, named after it (its carrier is that transmon's f01)
     additionalProperties: {$ref: "#/$defs/drive"}
+  extensions:
+    type: object
+    additionalProperties: false
+    description: >-
+      optional physics beyond the supplement's model (issue 20 §2, docs/modelling/model_comparison.md);
+      absent or every switch at its default: the supplement's model, unchanged
+    properties:
+      bus_coupling_MHz:
+        type: number
+        minimum: 0
+        default: 0
+        description: >-
+          J/2pi, the exchange coupling J (a_a^dag a_b + h.c.) of Q_a and Q_b through the bus resonator
+          (5.16 GHz); 0: uncoupled (the supplement's model)
+      line_bandwidth_MHz:
+        description: >-
+          3 dB bandwidth of the drive line's low-pass (the robustness stage's AWG model: sample, hold,
+          filter); null: no line distortion (the supplement's model)
+        default: null
+        oneOf:
+          - {type: "null"}
+          - {type: number, exclusiveMinimum: 0}
+      line_filter:
+        enum: [first_order, gaussian]
+        default: first_order
+        description: the line's low-pass (wahwah.physics.awg.FILTERS); used with line_bandwidth_MHz
+      line_sample_rate_GSps:
+        $ref: "#/$defs/positive"
+        default: 1.2
+        description: clock of the AWG whose held samples the line filters (Tektronix AWG5014, 1.2 GS/s)
+      coupling_slopes_per_GHz:
+        type: object
+        default: {}
+        description: >-
+          d lambda / d f of each drive's couplings (drive -> transmon -> [0-1, 1-2, ...] slopes, 1/GHz) at
+          the carrier: lambda_l(f_c + f) = lambda_l + s_l f, applied to the pulse spectrum each transition
+          sees; {}: frequency-independent couplings (the supplement's model)
+        additionalProperties:
+          type: object
+          description: transmon -> slopes of its 0-1, 1-2, ... couplings to this drive (1/GHz)
+          additionalProperties:
+            type: array
+            minItems: 1
+            description: slope of lambda_1, lambda_2, ... (1/GHz); missing ones are 0
+            items: {type: number}
