@@ -230,25 +230,9 @@ inference:                      # calibrate the uncertain couplings on Figs. 2, 
     - {name: lambda1_qb_drive_on_qa, width: 0.5}   # omega_01^b drive on Q_a 0-1 (Rabi-derived 1.0): 50 %
     - {name: lambda2_qb_drive_on_qb, width: 0.625}  # omega_01^b drive on Q_b 1-2 (Rabi-derived 1.25): 50 %
     - {name: delta_offset_MHz, width: 10.0}        # Q_b f12 offset (0): the paper's frequencies disagree by 10 MHz
-  # Training data: value, 1-sd uncertainty and where it comes from (config/README.md, "Inference").
-  observations:
-    - {name: fig2_drag_pi_leaked_fraction, value: 0.5, sigma: 0.1, source: "main text: ~50 % of P1b leaks (SPAM few %, read-off)"}
-    - {name: fig2_wahwah_pi_P2b, value: 0.0, sigma: 0.03, source: "Fig. 2d: all population returns (SPAM few %)"}
-    - {name: fig2_drag_pi_P2a, value: 0.0, sigma: 0.03, source: "Fig. 2b: no internal leakage within SPAM"}
-    - {name: fig2_wahwah_pi_P2a, value: 0.0, sigma: 0.03, source: "Fig. 2b: no internal leakage within SPAM"}
-    - {name: figS2_wahwah_pi2_P2b, value: 0.0, sigma: 0.03, source: "Fig. S2b: population returns (SPAM few %)"}
-    - {name: figS3_pi_max_P2b, value: 0.0, sigma: 0.03, source: "Fig. S3a: Table S3's pi point at the valley bottom (SPAM)"}
-    - {name: figS3_pi2_max_P2b, value: 0.0, sigma: 0.03, source: "Fig. S3c: Table S3's pi/2 point at the valley bottom (SPAM)"}
-    - {name: bias2_wahwah_pi_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 2 (data not shown)"}
-    - {name: bias2_wahwah_pi2_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 2 (data not shown)"}
-    - {name: bias3_wahwah_pi_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 3 (data not shown)"}
-    - {name: bias3_wahwah_pi2_max_P2b, value: 0.0, sigma: 0.05, source: "main text: similar leakage mitigation at bias 3 (data not shown)"}
-    - {name: phase_qb_wahwah_pi_deg, value: 38.0, sigma: 1.0, source: "main text: 38 deg per pi (integer degrees, echo read-out through SPAM)"}
-    - {name: phase_qb_wahwah_pi2_deg, value: 8.2, sigma: 0.5, source: "main text: 8.2 deg per pi/2"}
-    - {name: phase_qa_drag_pi_deg, value: 9.3, sigma: 0.5, source: "main text: 9.3 deg per pi"}
-    - {name: phase_qa_drag_pi2_deg, value: 2.5, sigma: 0.5, source: "main text: 2.5 deg per pi/2"}
-    - {name: beta_qa_drag_tg16_ns, value: 0.6, sigma: 0.1, source: "Table S3: Q_a DRAG beta, manual tune-up"}
-    - {name: beta_qb_drag_tg16_ns, value: 0.7, sigma: 0.1, source: "Table S3: Q_b DRAG beta, manual tune-up"}
+  # Training data: value, 1-sd uncertainty and where it comes from (config/README.md, "Inference"): the
+  # paper's, as a measurement file (docs/modelling/measurements.md); `observations` may add entries inline.
+  measurements: [config/measurements/vesterinen2014.csv]
   fit: {sobol_points: 16, box: 2.5, starts: 2, max_nfev: 30, seed: 2013, importance_draws: 32}
   profile: {parameter: lambda2_b, points: 3, span: 2.5, max_nfev: 5}   # the likelihood profile along one parameter (+ mean +- 1, 2 sd)
   predictive:                   # posterior-predictive RB and QPT at t_g = tg_ns (config/README.md, "Inference")

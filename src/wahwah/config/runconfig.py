@@ -10,6 +10,7 @@ from collections import Counter
 
 from wahwah.config.configtools import ConfigError, file_setting, key_path, load_yaml, validate
 from wahwah.config.devicefile import TRANSMONS, load_device_file
+from wahwah.config.measurements import check_against_run, read_measurements
 from wahwah.config.pulsetable import table_key
 
 
@@ -87,6 +88,11 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
                  f"{land['n_Am']} points misses A_m = 0 (the DRAG column); allowed: e.g. an odd n_Am on [-1, 1]")
     if land["fm_max_MHz"] <= land["fm_min_MHz"]:
         fail(["landscape", "fm_max_MHz"], f"must exceed fm_min_MHz = {land['fm_min_MHz']}")
+    inf = cfg["inference"]
+    if inf["enabled"] and inf["measurements"]:  # the files' fit rows join inference.observations, in order
+        m = read_measurements(inf["measurements"], device, strobe=cfg["stroboscopic"])
+        check_against_run(m, cfg)
+        inf["observations"] = list(inf["observations"]) + m.observations()
     return cfg, device
 
 

@@ -648,6 +648,11 @@ properties:
             value: {type: number, description: "the measured value, in the observable's unit"}
             sigma: {$ref: "#/$defs/positive", description: 1-sd uncertainty in the observable's unit}
             source: {type: string, description: "where the value comes from in the paper"}
+      measurements:
+        description: "measurement files (CSV + YAML sidecar, docs/modelling/measurements.md) whose fit rows are appended to `observations`, in order; each file's pulses as played must be the run's `pulses.table` rows and its strobe trains the `stroboscopic` settings; held-out rows (RB) never enter the fit"
+        type: array
+        default: []
+        items: {type: string, description: "path of a measurement CSV (relative to the repository root), its sidecar <stem>.yaml beside it"}
       fit:
         description: "global Sobol stage, local least squares, importance check of the Laplace posterior"
         type: object
