@@ -14,7 +14,7 @@ rule inference_fit:
         readout="results/tables/readout.csv",
         gates=f"results/gates/bias{RUN['stroboscopic']['bias_point']}.csv",
         pulses12="results/readout/pulses12.csv",
-        code=src(*INF_CODE),
+        code=src(*INF_CODE, "analysis/calibrate"),
     output:
         posterior="results/inference/posterior.json",
         table="results/tables/inference.csv",

@@ -1,0 +1,132 @@
+"""Calibrating a chip on its measurement files: the inference stage's fit, shared by rule ``inference_fit``
+and ``wahwah calibrate``.
+
+:func:`fit_posterior` is the stage's fit (global Sobol stage and local fits on ``threads`` forked
+processes, Laplace posterior, importance check, observables at posterior draws); the tables and the
+calibrated device file it writes are :func:`posterior_table`, :func:`samples_table` and
+:func:`calibrated_device_text`. :func:`problem_from_measurements` builds the inference problem of a
+device and measurement files (``config.measurements``): the pulses as the files say they were
+played, the strobe trains' settings, SPAM-corrected populations (ideal readout chain).
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import multiprocessing
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from wahwah.analysis.inference import MeasurementChain, Problem, fit, observable_spread, problem_from_config, summary
+from wahwah.config.configtools import ConfigError
+from wahwah.config.measurements import Measurements
+from wahwah.physics.parameters import with_parameters
+
+_PROBLEM: Problem | None = None  # the problem the forked workers evaluate (set before the pool forks)
+
+
+def _cost(z):
+    return _PROBLEM.cost(z)
+
+
+def fit_posterior(problem: Problem, inference: dict, threads: int = 1, log=print) -> tuple[dict, dict]:
+    """(fit result, JSON-ready posterior with ``spread``) of ``problem``; ``inference``: config ``inference``."""
+    global _PROBLEM
+    _PROBLEM = problem
+    with multiprocessing.get_context("fork").Pool(threads) as pool:
+        result = fit(problem, inference["fit"], costs=lambda zs: np.array(pool.map(_cost, list(zs))), log=log)
+    post = summary(problem, result)
+    post["spread"] = observable_spread(problem, result, inference["predictive"]["draws"] * 2,
+                                       inference["fit"]["seed"] + 2)
+    return result, post
+
+
+def posterior_table(post: dict) -> pd.DataFrame:
+    """One row per parameter: prior, Laplace posterior mean and sd, importance-sampling mean and sd."""
+    return pd.DataFrame({"parameter": post["parameters"], "prior_centre": post["prior_centre"],
+                         "prior_width": post["prior_width"], "posterior_mean": post["posterior_mean"],
+                         "posterior_sd": post["posterior_sd"], "unit": post["unit"],
+                         "importance_mean": post["importance"]["mean"], "importance_sd": post["importance"]["sd"]})
+
+
+def samples_table(problem: Problem, result: dict) -> pd.DataFrame:
+    """The global stage's points (stage ``global``) and the importance draws with their weights."""
+    sample = pd.DataFrame(problem.centre + problem.width * result["sample_z"], columns=list(problem.names))
+    sample["cost"] = result["sample_cost"]
+    imp = result["importance"]
+    draws = pd.DataFrame(imp["theta"], columns=list(problem.names))
+    draws["cost"], draws["weight"] = imp["cost"], imp["weights"]
+    return pd.concat([sample.assign(stage="global"), draws.assign(stage="importance")], ignore_index=True)
+
+
+def calibrated_device(raw: dict, post: dict) -> dict:
+    """The device mapping with the posterior mean written in."""
+    return with_parameters(raw, dict(zip(post["parameters"], post["posterior_mean"])))
+
+
+def calibrated_device_text(raw: dict, post: dict, table: str, written_by: str) -> str:
+    """The calibrated device file: a header naming the posterior mean, then the YAML mapping."""
+    header = (f"# {raw['name']} with the inference stage's posterior mean ({table}): "
+              + ", ".join(f"{n} = {v:.5g}" for n, v in zip(post["parameters"], post["posterior_mean"]))
+              + f".\n# {written_by}\n")
+    return header + yaml.safe_dump(calibrated_device(raw, post), sort_keys=False)
+
+
+def ideal_chain() -> MeasurementChain:
+    """The readout chain of SPAM-corrected populations: the measured populations are the true ones (folded)."""
+    beta = np.array([[0.78, 0.0, 0.37], [-0.41, 0.0, 0.48]])  # any invertible readout, calibrated exactly
+    return MeasurementChain({"qa": beta, "qb": beta}, {"qa": beta, "qb": beta},
+                            (np.eye(3), np.eye(3)[[1, 0, 2]], np.eye(3)[[0, 2, 1]]))
+
+
+def measurement_config(run: dict, m: Measurements, parameters: list[dict]) -> dict:
+    """The run config of a calibration: ``run`` (schema-validated) with the files' pulses as played, the strobe
+    trains' settings, ``parameters`` ({name, width}) and the files' fit rows as ``inference.observations``."""
+    cfg = copy.deepcopy(run)
+    table = {(r["bias_point"], float(r["tg_ns"]), r["target"], r["envelope"], r["theta"]): r
+             for r in cfg["pulses"]["table"]}
+    for key, (row, _) in m.pulses.items():
+        table[key] = {**table.get(key, {}), **row}
+    cfg["pulses"]["table"] = list(table.values())
+    s = {k: v for k, v in m.strobe.items() if k != "where"}
+    cfg["stroboscopic"] = {**cfg["stroboscopic"], **s,
+                           "phase_step_deg": {**cfg["stroboscopic"]["phase_step_deg"], **s.get("phase_step_deg", {})}}
+    cfg["inference"] = {**cfg["inference"], "parameters": parameters, "observations": m.observations()}
+    return cfg
+
+
+def problem_from_measurements(cfg: dict, raw: dict, centres: dict | None = None) -> Problem:
+    """The inference problem of :func:`measurement_config`'s ``cfg`` on device ``raw``, ideal readout chain;
+    ``centres`` {name: value} replaces the device file's prior centre. ConfigError if a pulse the model plays
+    is in neither the files nor the config's pulse table."""
+    try:
+        problem = problem_from_config(cfg, raw, ideal_chain())
+    except KeyError as exc:
+        raise ConfigError(f"measurement files: the model of the strobe experiments needs {exc.args[0]}; allowed: "
+                          "give that pulse as played (a strobe or phase row) or in --config's pulses.table") from None
+    if centres:
+        problem = dataclasses.replace(problem, centre=np.array([centres.get(n, c) for n, c in
+                                                                zip(problem.names, problem.centre)]))
+    return problem
+
+
+def predicted(problem: Problem, post: dict, names) -> dict[str, dict]:
+    """Held-out observables of the fit: the posterior-mean value and the 16-84 % range over posterior draws
+    ({name: {"value", "low", "high"}}), from the same model as the fit's observables."""
+    names = list(names)
+    if not names:
+        return {}
+    wide = dataclasses.replace(problem, observations=tuple(names))
+    mean = wide.predict(dict(zip(problem.names, post["posterior_mean"])))
+    rng = np.random.default_rng(0)
+    theta = rng.multivariate_normal(post["posterior_mean"], np.array(post["covariance"]), size=len(post["spread"]["draws"]))
+    low, _ = problem.bounds()
+    z = np.maximum((theta - problem.centre) / problem.width, low)
+    draws = [wide.predict(problem.theta(x)) for x in z]
+    out = {}
+    for n in names:
+        vals = np.array([d[n] for d in draws])
+        out[n] = {"value": mean[n], "low": float(np.percentile(vals, 16)), "high": float(np.percentile(vals, 84))}
+    return out
