@@ -92,7 +92,7 @@ def measurement_config(run: dict, m: Measurements, parameters: list[dict]) -> di
     cfg["pulses"]["table"] = list(table.values())
     s = {k: v for k, v in m.strobe.items() if k != "where"}
     cfg["stroboscopic"] = {**cfg["stroboscopic"], **s,
-                           "phase_step_deg": {**cfg["stroboscopic"]["phase_step_deg"], **s.get("phase_step_deg", {})}}
+                           "phase_step_deg": {**cfg["stroboscopic"].get("phase_step_deg", {}), **s.get("phase_step_deg", {})}}
     cfg["inference"] = {**cfg["inference"], "parameters": parameters, "observations": m.observations()}
     return cfg
 

@@ -4,7 +4,7 @@ The top layer of the package: it imports only the library (config, physics, cont
 experiments, analysis, report, io), never the figures or the workflow, and only parses
 arguments and formats results (the computations are library functions). One module per
 command (:mod:`~wahwah.cli.design`, :mod:`~wahwah.cli.speed_limit`, :mod:`~wahwah.cli.chip`,
-:mod:`~wahwah.cli.check`, :mod:`~wahwah.cli.device`), the shared arguments and formats in
+:mod:`~wahwah.cli.calibrate`, :mod:`~wahwah.cli.check`, :mod:`~wahwah.cli.device`), the shared arguments and formats in
 :mod:`~wahwah.cli.common`. Frequencies f = omega / 2pi: GHz for transitions, MHz for delta,
 A_theta and f_m; times in ns.
 
@@ -13,6 +13,7 @@ A_theta and f_m; times in ns.
     wahwah design ... --robust-MHz 2                              # also the worst case over delta +- 2 MHz
     wahwah speed-limit DEVICE.yaml --bias-point 1 --threshold 1e-3  # shortest t_g of DRAG, Wah-Wah, optimal
     wahwah chip DEVICE.yaml --tg 16 [--csv OUT.csv]                 # collision map, multi-spectator designs
+    wahwah calibrate DEVICE.yaml MEAS.csv --parameters lambda2_b:0.3  # fit a chip to its measurement files
     wahwah check config/config.yaml [MORE.yaml ...]                # validate as the workflow does
     wahwah device DEVICE.yaml [--bias-point N]                     # frequencies, delta, couplings
 """
@@ -21,9 +22,9 @@ from __future__ import annotations
 
 import argparse
 
-from wahwah.cli import check, chip, design, device, speed_limit
+from wahwah.cli import calibrate, check, chip, design, device, speed_limit
 
-COMMANDS = (design, speed_limit, chip, check, device)  # in the order `wahwah --help` lists them
+COMMANDS = (design, speed_limit, chip, calibrate, check, device)  # in the order `wahwah --help` lists them
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,172 @@
+"""``wahwah calibrate``: fit a chip's uncertain parameters to its measurement files, as the inference stage does.
+
+Parses and formats only: the problem is :func:`wahwah.analysis.calibrate.problem_from_measurements`, the fit
+:func:`wahwah.analysis.calibrate.fit_posterior` (the function rule ``inference_fit`` calls).
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from wahwah.analysis.calibrate import (calibrated_device_text, fit_posterior, measurement_config, posterior_table,
+                                       predicted, problem_from_measurements, samples_table)
+from wahwah.cli.common import add_config, add_device, minimal_config, read_merged, refuse
+from wahwah.config.configtools import ConfigError, file_setting, validate
+from wahwah.config.devicefile import load_device_file
+from wahwah.config.measurements import KINDS, read_measurements
+from wahwah.io import atomic_path, write_json, write_table
+from wahwah.physics.parameters import PARAMETERS
+
+
+def parse_parameters(texts, default: list[dict]) -> tuple[list[dict], dict]:
+    """([{name, width}], {name: centre}) of ``NAME:WIDTH[:CENTRE]`` arguments (default: the config's list)."""
+    if not texts:
+        if not default:
+            raise ConfigError("command line (--parameters): none given and the --config files list no "
+                              f"inference.parameters; allowed: NAME:WIDTH[:CENTRE] with NAME in {sorted(PARAMETERS)}")
+        return default, {}
+    out, centres = [], {}
+    for text in texts:
+        parts = text.split(":")
+        if parts[0] not in PARAMETERS or len(parts) not in (2, 3):
+            raise ConfigError(f"command line (--parameters): '{text}'; allowed: NAME:WIDTH[:CENTRE] with NAME in "
+                              f"{sorted(PARAMETERS)}")
+        try:
+            values = [float(v) for v in parts[1:]]
+        except ValueError:
+            raise ConfigError(f"command line (--parameters): '{text}': WIDTH and CENTRE must be numbers") from None
+        if values[0] <= 0:
+            raise ConfigError(f"command line (--parameters): '{text}': the width (1 prior sd) must be > 0")
+        if any(p["name"] == parts[0] for p in out):
+            raise ConfigError(f"command line (--parameters): '{parts[0]}' is given twice; allowed: once")
+        out.append({"name": parts[0], "width": values[0]})
+        if len(values) == 2:
+            centres[parts[0]] = values[1]
+    return out, centres
+
+
+def settings(args) -> tuple[dict, dict, object, list, dict]:
+    """(run config of the calibration, device mapping, measurements, parameters, centres); raise ConfigError."""
+    files = list(args.config or [])
+    merged = read_merged(files)
+    where = lambda parts: file_setting(parts, files, "<schema defaults>")  # noqa: E731
+    raw = load_device_file(args.device, merged.get("device_overrides", {}), where(["device_overrides"]))
+    m = read_measurements(args.measurements, raw, hold_out=tuple(args.hold_out or ()))
+    cfg = minimal_config(args.device, 1, files)
+    times = sorted({float(k[1]) for k in m.pulses} | ({m.strobe["tg_ns"]} if m.strobe else set()))
+    cfg.update(bias_points=sorted(int(b) for b in raw["bias_points"]), gate_times_ns=times or [16.0])
+    run = validate(cfg, "config", "<schema defaults>", locate=where)
+    if not m.observations():
+        raise ConfigError(f"{args.measurements[0]}: no row is left to fit (held out: {sorted(set(args.hold_out))}); "
+                          "allowed: at least one fit row")
+    if not m.strobe:
+        raise ConfigError(f"{args.measurements[0]}: no strobe or phase row: the model needs the strobe bias point "
+                          "and t_g; allowed: files with at least one")
+    params, centres = parse_parameters(args.parameters, run["inference"]["parameters"])
+    return measurement_config(run, m, params), raw, m, params, centres
+
+
+def predictions_frame(post: dict, m, held: dict) -> pd.DataFrame:
+    """Fit rows (value, model at the prior centre and posterior mean, pull, 68 % interval) and held-out rows."""
+    draws = post["spread"]["draws"]
+    rows = []
+    for o in post["observations"]:
+        vals = np.array([d[o["name"]] for d in draws])
+        rows.append({"quantity": o["name"], "role": "fit", "value": o["value"], "uncertainty": o["sigma"],
+                     "prior_centre_model": o["supplement"], "calibrated": o["calibrated"],
+                     "ci68_low": np.percentile(vals, 16), "ci68_high": np.percentile(vals, 84),
+                     "pull": o["pull_calibrated"], "source": o["source"]})
+    for r in m.held_out():
+        h = held.get(r["name"])
+        value = h["value"] if h else np.nan
+        rows.append({"quantity": r["name"], "role": "held_out", "value": r["value"], "uncertainty": r["sigma"],
+                     "prior_centre_model": np.nan, "calibrated": value, "ci68_low": h["low"] if h else np.nan,
+                     "ci68_high": h["high"] if h else np.nan, "pull": (value - r["value"]) / r["sigma"],
+                     "source": r["source"]})
+    return pd.DataFrame(rows)
+
+
+def posterior_lines(post: dict) -> list[str]:
+    lines = [f"  {'parameter':<24}{'prior':>20}{'posterior (Laplace)':>24}{'importance':>22}"]
+    for j, n in enumerate(post["parameters"]):
+        lines.append(f"  {n:<24}{post['prior_centre'][j]:>11.4g} +- {post['prior_width'][j]:<6.3g}"
+                     f"{post['posterior_mean'][j]:>14.5g} +- {post['posterior_sd'][j]:<7.3g}"
+                     f"{post['importance']['mean'][j]:>12.5g} +- {post['importance']['sd'][j]:<7.3g}")
+    return lines
+
+
+def run(args) -> int:
+    start = time.perf_counter()
+    try:
+        cfg, raw, m, params, centres = settings(args)
+        problem = problem_from_measurements(cfg, raw, centres)
+    except ConfigError as exc:
+        return refuse(exc, "calibration input")
+    out = Path(args.out or Path("results") / "calibrate" / Path(args.device).stem)
+    fits = cfg["inference"]["fit"]
+    print(f"[1/4] {raw['name']}: {len(problem.observations)} measurements to fit from {len(args.measurements)} "
+          f"file(s), {len(m.held_out())} held out; {len(problem.names)} parameters "
+          f"({', '.join(problem.names)}); strobe bias point {cfg['stroboscopic']['bias_point']}, "
+          f"t_g = {cfg['stroboscopic']['tg_ns']:g} ns", flush=True)
+    print(f"[2/4] fit: {fits['sobol_points']} Sobol points within +-{fits['box']:g} prior widths, {fits['starts']} "
+          f"local fits, {fits['importance_draws']} importance draws, {args.threads} process(es)", flush=True)
+    result, post = fit_posterior(problem, cfg["inference"], args.threads, log=lambda s: print("      " + s, flush=True))
+    print(f"[3/4] predictions of {len(m.held_out())} held-out measurement(s)", flush=True)
+    held = predicted(problem, post, [r["name"] for r in m.held_out() if r["kind"] not in ("rb",)])
+    table = predictions_frame(post, m, held)
+    print(f"posterior ({time.perf_counter() - start:.0f} s; chi2 {post['chi2_observations']:.2f} for "
+          f"{post['n_observations']} measurements, importance ESS {post['importance']['ess']:.1f} of "
+          f"{post['importance']['draws']}):")
+    print("\n".join(posterior_lines(post)))
+    fit_rows = table[table.role == "fit"].assign(size=lambda d: d.pull.abs()).sort_values("size", ascending=False)
+    print("worst pulls (posterior mean - measured) / uncertainty:")
+    for r in fit_rows.head(args.worst).itertuples():
+        print(f"  {r.quantity:<32} measured {r.value:.4g} +- {r.uncertainty:.3g}, calibrated {r.calibrated:.4g} "
+              f"({r.pull:+.2f} sd)")
+    for r in table[table.role == "held_out"].itertuples():
+        print(f"  held out {r.quantity:<23} measured {r.value:.4g} +- {r.uncertainty:.3g}, predicted "
+              + (f"{r.calibrated:.4g} [{r.ci68_low:.4g}, {r.ci68_high:.4g}] ({r.pull:+.2f} sd)"
+                 if np.isfinite(r.calibrated) else "- (RB: the workflow's predictive stage)"))
+    meta = {"device": args.device, "measurements": list(args.measurements), "hold_out": list(args.hold_out or []),
+            "parameters": params, "centres": centres, "fit": fits, "config": list(args.config or [])}
+    out.mkdir(parents=True, exist_ok=True)
+    write_json(out / "posterior.json", post)
+    write_table(out / "inference.csv", posterior_table(post), meta)
+    write_table(out / "samples.csv", samples_table(problem, result), meta)
+    write_table(out / "predictions.csv", table, meta)
+    device_file = out / f"{raw['name']}_calibrated.yaml"
+    with atomic_path(device_file) as tmp:
+        tmp.write_text(calibrated_device_text(raw, post, str(out / "inference.csv"),
+                                              f"Written by wahwah calibrate from {', '.join(args.measurements)}."))
+    print(f"[4/4] wrote {out}/: posterior.json, inference.csv, samples.csv, predictions.csv, {device_file.name} "
+          f"({time.perf_counter() - start:.0f} s)")
+    return 0
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "calibrate",
+        help="fit a chip's uncertain couplings to its measurement files; write the calibrated device file",
+        description="Fit the parameters (priors: the device file's values, or CENTRE, with 1-sd WIDTH) to the "
+                    "measurement files (docs/modelling/measurements.md) with the inference stage's fit (global "
+                    "Sobol stage, local least squares, Laplace posterior checked by importance sampling); "
+                    "populations are taken as SPAM-corrected. Prints the posterior and the worst pulls, predicts "
+                    "the held-out rows, and writes posterior.json, inference.csv, samples.csv, predictions.csv and "
+                    "the calibrated device file to --out. Fit settings: inference.fit of --config (default: the "
+                    "schema's = config/config.yaml's). Nothing is written when an input is bad.")
+    add_device(p, "the chip's device file (config/devices/*.yaml): the prior centres")
+    p.add_argument("measurements", nargs="+", metavar="MEASUREMENTS.csv",
+                   help="measurement files (CSV with a <stem>.yaml sidecar)")
+    p.add_argument("--parameters", nargs="+", metavar="NAME:WIDTH[:CENTRE]",
+                   help=f"parameters to fit, of {sorted(PARAMETERS)} (default: inference.parameters of --config)")
+    p.add_argument("--hold-out", action="append", default=[], metavar="KIND", choices=sorted(KINDS),
+                   help="keep the rows of KIND out of the fit and predict them (repeatable; rb is always held out)")
+    p.add_argument("--out", metavar="DIR", help="output folder (default: results/calibrate/<device file stem>)")
+    p.add_argument("--threads", type=int, default=2, metavar="N", help="processes of the fit (default: %(default)s)")
+    p.add_argument("--worst", type=int, default=5, metavar="N", help="worst pulls to print (default: %(default)s)")
+    add_config(p, "whose inference.fit, numerics, landscape, stroboscopic and pulses to use")
+    p.set_defaults(func=run)

@@ -1,0 +1,80 @@
+"""`wahwah calibrate` on the example user chip (crowded30 with perturbed couplings): the fit recovers the
+couplings that made the data within its intervals, a held-out row is predicted, bad input writes nothing."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from wahwah.cli import main
+from wahwah.config.devicefile import load_device_file
+from wahwah.physics.parameters import supplement_values
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "config" / "measurements" / "examples"
+TRUTH = yaml.safe_load((EXAMPLE / "user_chip_truth.yaml").read_text())
+PARAMETERS = ["lambda1_b:0.1", "lambda2_b:0.3", "lambda2_a:0.5"]
+
+
+@pytest.fixture(scope="module")
+def calibrated(tmp_path_factory):
+    """The example, reduced fit settings (one local fit, 8 importance draws); one row marked held out."""
+    tmp = tmp_path_factory.mktemp("calibrate")
+    lines = (EXAMPLE / "user_chip.csv").read_text().splitlines()
+    rows = [lines[0], lines[1] + ",role"] + [l + (",held_out" if l.startswith("phase,qb,qa,drag,pi,") else ",")
+                                             for l in lines[2:]]
+    data = tmp / "chip.csv"
+    data.write_text("\n".join(rows) + "\n")
+    data.with_suffix(".yaml").write_text((EXAMPLE / "user_chip.yaml").read_text())
+    settings = tmp / "reduced.yaml"
+    settings.write_text(yaml.safe_dump({"inference": {"fit": {"sobol_points": 16, "starts": 1, "max_nfev": 15,
+                                                              "importance_draws": 8}, "predictive": {"draws": 3}}}))
+    out = tmp / "out"
+    assert main(["calibrate", TRUTH["device"], str(data), "--parameters", *PARAMETERS, "--out", str(out),
+                 "--config", str(settings)]) == 0
+    return out
+
+
+def test_calibrate_recovers_the_couplings_that_made_the_measurements(calibrated, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    post = json.loads((calibrated / "posterior.json").read_text())
+    truth = TRUTH["truth"]
+    design = supplement_values(load_device_file(TRUTH["device"]), truth)
+    for name, mean, sd in zip(post["parameters"], post["posterior_mean"], post["posterior_sd"]):
+        assert abs(mean - truth[name]) < 2 * sd, (name, mean, sd, truth[name])  # within the 95 % interval
+        assert abs(mean - truth[name]) < abs(design[name] - truth[name])  # closer than the prior centre
+    # lambda2_b (the omega_01^a drive on Q_b's 1-2 transition, 30 MHz from the carrier) is pinned hardest
+    assert post["posterior_sd"][1] < 0.1 * post["prior_width"][1]
+    assert post["chi2_observations"] < 2 * post["n_observations"]
+    device = load_device_file(calibrated / "crowded30_calibrated.yaml")
+    assert supplement_values(device, truth) == pytest.approx(dict(zip(post["parameters"], post["posterior_mean"])))
+
+
+def test_a_held_out_row_is_predicted_never_fitted(calibrated):
+    post = json.loads((calibrated / "posterior.json").read_text())
+    assert "phase_qa_drag_pi_deg" not in [o["name"] for o in post["observations"]]
+    table = pd.read_csv(calibrated / "predictions.csv")
+    held = table[table.role == "held_out"].set_index("quantity")
+    assert list(held.index) == ["phase_qa_drag_pi_deg"]
+    # the Q_b drive's cross-coupling is not fitted: the prediction is the device file's 5.86 deg, 0.2 sd off
+    assert held.loc["phase_qa_drag_pi_deg", "calibrated"] == pytest.approx(5.858, abs=0.01)
+    assert abs(held.loc["phase_qa_drag_pi_deg", "pull"]) < 1
+    assert np.all(table.ci68_low <= table.ci68_high)
+
+
+def test_bad_input_writes_nothing(tmp_path, capsys):
+    data = tmp_path / "chip.csv"
+    text = (EXAMPLE / "user_chip.csv").read_text().replace("beta,qb,qb,drag,pi,1,16,,,,,,,", "beta,qc,qc,drag,pi,1,16,,,,,,,")
+    data.write_text(text)
+    data.with_suffix(".yaml").write_text((EXAMPLE / "user_chip.yaml").read_text())
+    out = tmp_path / "out"
+    assert main(["calibrate", TRUTH["device"], str(data), "--parameters", *PARAMETERS, "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "chip.csv: row 15, column 'target'" in err and "no transmon 'qc'" in err
+    assert not out.exists()
+    assert main(["calibrate", TRUTH["device"], str(EXAMPLE / "user_chip.csv"), "--parameters", "lambda9:0.1",
+                 "--out", str(out)]) == 1
+    assert "--parameters" in capsys.readouterr().err and not out.exists()
