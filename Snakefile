@@ -25,6 +25,7 @@ if RUN["model"] == "supplement":
 
     include: "workflow/rules/inference.smk"
     include: "workflow/rules/inference_loo.smk"
+    include: "workflow/rules/model_comparison.smk"
 
 
 include: "workflow/rules/speed_map.smk"
@@ -49,6 +50,18 @@ rule protocol:
 
 localrules:
     protocol,
+
+
+# Issue 20: which data pin the model (§1, inference_loo.smk) and candidate missing physics (§2,
+# model_comparison.smk); both stages have added to ADEQUACY.
+if RUN["model"] == "supplement":
+
+    rule adequacy:
+        input:
+            ADEQUACY,
+
+    localrules:
+        adequacy,
 
 
 rule all:

@@ -31,7 +31,7 @@ def device(extensions=None, **qb):
     ({"bus_coupling": 2.0}, "extensions.bus_coupling", "unknown key"),
     ({"line_bandwidth_GHz": 0.3}, "extensions.line_bandwidth_GHz", "line_bandwidth_MHz"),  # wrong unit
     ({"line_bandwidth_MHz": -50.0}, "extensions.line_bandwidth_MHz", "must be > 0"),
-    ({"bus_coupling_MHz": -1.0}, "extensions.bus_coupling_MHz", "must be >= 0"),
+    ({"bus_coupling_MHz": "2 MHz"}, "extensions.bus_coupling_MHz", "expected number"),
     ({"line_filter": "butterworth"}, "extensions.line_filter", "allowed values"),
     ({"coupling_slopes_per_GHz": {"qc": {"qa": [0.1]}}}, "extensions.coupling_slopes_per_GHz.qc", "no drive"),
     ({"coupling_slopes_per_GHz": {"qa": {"qz": [0.1]}}}, "extensions.coupling_slopes_per_GHz.qa.qz", "no transmon"),

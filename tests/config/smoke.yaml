@@ -55,6 +55,8 @@ inference:                      # reduced fit, profile and predictive ensemble
     groups: [phase_qb, beta]
     predictive: {draws: 2, rb_sequences: 2, standard_tb_points: 2, qpt_sequences: 1, qpt_t_idle_us: [0.2, 0.4]}
     profile: {points: 3, max_nfev: 1}
+  model_comparison:             # issue 20 §2 (target adequacy): the bus variant, the LOO stage's tiny counts
+    enabled: true
 beyond:                         # robustness and AWG realism: one gate time, seconds (CI exercises the stage)
   enabled: true
   width: {max_MHz: 5.0, step_MHz: 0.5}

@@ -130,18 +130,10 @@ localrules:
     fig_inference_loo,
 
 
-# Issue 20's target: §1 here; §2 (model extensions) extends the list.
+# Issue 20's target: §1 here; §2 (model_comparison.smk) extends the list; the rule `adequacy` is defined at
+# the end of the Snakefile.
 ADEQUACY = ["results/tables/inference_loo.csv", "results/inference/loo/profile.csv"] + expand(
     "results/figures/inference_loo.{ext}", ext=["pdf", "png", "csv"])
-
-
-rule adequacy:
-    input:
-        ADEQUACY,
-
-
-localrules:
-    adequacy,
 
 
 if LOO["enabled"] and RUN["inference"]["enabled"]:

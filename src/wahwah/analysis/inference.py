@@ -32,7 +32,7 @@ from wahwah.experiments.observables import (OBSERVABLES, Setup, beta_gate_times,
                                             simulate)
 from wahwah.experiments.readout import model_from_table
 from wahwah.physics.device import resolve
-from wahwah.physics.parameters import PARAMETERS, supplement_values, with_parameters
+from wahwah.physics.parameters import EXTENSION_PARAMETERS, PARAMETERS, supplement_values, with_parameters
 from wahwah.physics.readout import fold_levels
 
 # Quantities the calibrated model must predict, never fit: every RB and QPT number.
@@ -280,7 +280,12 @@ def check_config(cfg: dict, configfiles: list[str]) -> None:
     seen = set()
     for i, p in enumerate(inf["parameters"]):
         if p["name"] not in PARAMETERS:
-            fail(["inference", "parameters", i, "name"], f"unknown parameter '{p['name']}'; allowed: {sorted(PARAMETERS)}")
+            fail(["inference", "parameters", i, "name"], f"unknown parameter '{p['name']}'; allowed: "
+                 f"{sorted(set(PARAMETERS) - set(EXTENSION_PARAMETERS))}")
+        if p["name"] in EXTENSION_PARAMETERS:  # a known parameter, but the model comparison's
+            fail(["inference", "parameters", i, "name"], f"'{p['name']}' is a device extension's: the model "
+                 "comparison fits it (inference.model_comparison.variants); allowed: "
+                 f"{sorted(set(PARAMETERS) - set(EXTENSION_PARAMETERS))}")
         if p["name"] in seen:
             fail(["inference", "parameters", i, "name"], f"'{p['name']}' is listed twice; allowed: once")
         seen.add(p["name"])

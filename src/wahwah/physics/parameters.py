@@ -84,6 +84,18 @@ def _f12_offset(transmon: str) -> tuple[Callable, Callable]:
     return read, write
 
 
+def _extension(key: str) -> tuple[Callable, Callable]:
+    """(read, write) of the device's ``extensions.<key>`` (absent: the schema's default, 0)."""
+
+    def read(raw: dict) -> float:
+        return float(raw.get("extensions", {}).get(key, 0.0))
+
+    def write(raw: dict, value: float) -> None:
+        raw.setdefault("extensions", {})[key] = float(value)
+
+    return read, write
+
+
 PARAMETERS: dict[str, Parameter] = {
     "lambda1_b": Parameter("1", "coupling of the omega_01^a drive to Q_b's 0-1 transition (supplement: 0.5)",
                            *_coupling("qa", "qb", 0), lower=0.0),
@@ -99,7 +111,14 @@ PARAMETERS: dict[str, Parameter] = {
         *_coupling("qb", "qb", 1), lower=0.0),
     "delta_offset_MHz": Parameter("MHz", "offset of Q_b's f12 at every bias point, f01 kept: delta moves by it",
                                   *_f12_offset("qb")),
+    "bus_coupling_MHz": Parameter("MHz", "J/2pi of the Q_a-Q_b exchange through the bus (device extension; "
+                                  "supplement: 0)", *_extension("bus_coupling_MHz")),
 }
+
+
+# Parameters of a device extension (issue 20 §2): fitted only by the model comparison, whose observables
+# simulate the extension (the inference stage's product model would leave them unconstrained).
+EXTENSION_PARAMETERS = ("bus_coupling_MHz",)
 
 
 def unknown(names) -> list[str]:

@@ -743,6 +743,27 @@ properties:
               points: {type: integer, minimum: 3, default: 9, description: "grid points over centre +- span prior widths (plus the optimum)"}
               span: {$ref: "#/$defs/positive", default: 3.0, description: "profile over centre +- span prior widths"}
               max_nfev: {type: integer, minimum: 1, default: 6, description: "least-squares evaluations per profile point (free fits from a valley: 3x)"}
+      model_comparison:
+        description: "candidate missing physics (issue 20 §2, target `adequacy`, docs/modelling/model_comparison.md): each variant switches one device extension on, fits its parameter with the couplings on the inference stage's training data (`inference.fit`), and predicts the held-out numbers as `inference.loo.predictive` does (also the supplement's and the calibrated model)"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled: {type: boolean, default: false, description: "also build the comparison in `rule all` (the default run leaves it to the `adequacy` target)"}
+          variants:
+            description: "the extensions compared: a name, the device switch it turns on, its parameter's Gaussian prior (centre, width; the parameter's unit)"
+            type: array
+            uniqueItems: true
+            default: [{name: bus, switch: bus, centre: 0.0, width: 4.0}]
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, switch, width]
+              properties:
+                name: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: "the variant's name (not supplement or calibrated)"}
+                switch: {type: string, enum: [bus], description: "bus: the Q_a-Q_b exchange J through the bus (device extensions.bus_coupling_MHz, parameter bus_coupling_MHz, MHz); line distortion and frequency-dependent couplings are device options, not yet simulated by the training observables"}
+                centre: {type: number, default: 0.0, description: "prior centre of the switch's parameter (bus: J/2pi = 0 MHz, the supplement's model)"}
+                width: {$ref: "#/$defs/positive", description: "prior sd of the switch's parameter (bus: 4 MHz, docs/modelling/model_comparison.md)"}
   chip:
     type: object
     additionalProperties: false

@@ -89,11 +89,11 @@ properties:
     properties:
       bus_coupling_MHz:
         type: number
-        minimum: 0
         default: 0
         description: >-
           J/2pi, the exchange coupling J (a_a^dag a_b + h.c.) of Q_a and Q_b through the bus resonator
-          (5.16 GHz); 0: uncoupled (the supplement's model)
+          (5.16 GHz; either sign: the bus mode's voltage can differ in sign at the two transmons); 0:
+          uncoupled (the supplement's model)
       line_bandwidth_MHz:
         description: >-
           3 dB bandwidth of the drive line's low-pass (the robustness stage's AWG model: sample, hold,
