@@ -65,7 +65,8 @@ figures:
       true-idling model with T1 and the T_φ of the simulated Ramsey fit (figure idle_model uses Table S2's
       T2Ramsey instead, hence its slightly different T_φ: the simulated Ramsey decay of the calibrated
       noise is not exactly Table S2's). Least squares is not constrained to the physical range (dotted
-      at 1): at t_i = 0 it exceeds 1 by up to about 1 % (readout SPAM), shown unclipped. Panels (b)-(d) as
+      at 1): at t_i = 0 it exceeds 1 by about 0.5 %, a SPAM bias that the bars exclude (Fig. S5's caption),
+      shown unclipped. Panels (b)-(d) as
       the paper's; its pulse-sequence schematic (a) is omitted.
 
   figS2:
@@ -132,11 +133,16 @@ figures:
       idling Q_b against t_i ({qpt_tidle} µs), one column per t_g ({qpt_tg} ns), for true idling and Q_a
       RB pulses. Markers: least-squares estimate through the simulated readout; open markers: CPTP fit;
       lines: exact process; grey: the supplement's model F1 = (1 + exp(−t/T1))/2,
-      F2 = exp(−t/2T1) exp(−t²/T_φ²). No error bars: the analysis bootstraps F_gate only (Fig. 4's bars).
-      The least-squares estimate is unconstrained and shown unclipped (dotted: the physical range 0 to 1):
-      at t_i = 0 F1 exceeds 1 by up to about 1.3 % (readout SPAM), and where F2 has decayed it scatters a
-      few 10⁻³ (up to 0.05 under DRAG) below 0; the CPTP fit stays within [0, 1] for F1, while F2 of any
-      physical map can be slightly negative. Panels (a)-(c) F1, (d)-(f) F2, as the paper's.
+      F2 = exp(−t/2T1) exp(−t²/T_φ²). Bars: 95 % bootstrap intervals of the least-squares estimate over
+      the {qpt_sequences} Q_a sequences and their shot noise (true idling: one sequence, its shot noise
+      only); their length under Q_a DRAG is the spread of Q_b leakage between Q_a sequences, as in the
+      paper. The least-squares estimate is unconstrained and shown unclipped (dotted: 0 and 1), because
+      clipping would hide what the paper's estimator reports: at t_i = 0 F1 and F_gate exceed 1 by about
+      1.2 % and 0.5 % with intervals that exclude 1, a bias, not noise (SPAM: the inversion assumes ideal
+      preparations and pre-rotations and the calibrated β; the CPTP fit stays below 1); F2 below 0 is no
+      artefact where the exact process has it too (under Q_a DRAG at t_g = 16 ns near t_i = 0.5 µs,
+      F2 ≈ −0.05: the coherence's mean phase has turned by more than π/2), elsewhere it is noise of a few
+      10⁻³ around 0. Panels (a)-(c) F1, (d)-(f) F2, as the paper's.
 
   coherence:
     shows: simulated T2 against Table S2

@@ -50,7 +50,8 @@ for key in sorted({k.split("#")[0] for k in arrays if "#" in k}):
         rows.append({**keys, **{k: r[k] for k in ("F_gate", "F_gate_ci_low", "F_gate_ci_high", "F1", "F2", "P_leak")},
                      "F_gate_model": model["F_gate"][t], "F1_model": model["F1"][t], "F2_model": model["F2"][t],
                      "T1_us": t1, "Tphi_us": tphi, "n_sequences": arrays[f"{key}#populations"].shape[0],
-                     "n_measurements": len(pops)})
+                     "n_measurements": len(pops),
+                     **{k: r[k] for k in ("F1_ci_low", "F1_ci_high", "F2_ci_low", "F2_ci_high")}})
         for (i, j), v in np.ndenumerate(r["R"]):
             ptm.append({**keys, "p": i + 1, "q": j + 1, "value": v})
     log.info("%s: F_gate (lsq) at the last t_i = %.4f", key, rows[-3]["F_gate"])

@@ -127,7 +127,7 @@ def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_c
     shot noise; ``beta_cal``: the calibrated beta the inversion assumes, with the ideal U_n and V_m as the
     paper did. The sequences are resampled for the intervals of lsq and exact (the CPTP fit, a cone
     program, gets its point estimate only). Returns dicts with t index, estimator, R, F1, F2, F_gate,
-    P_leak and the F_gate interval.
+    P_leak and the 95 % intervals of F1, F2 and F_gate (:func:`bootstrap_intervals`; NaN for CPTP).
     """
     design = design_matrix(beta_cal, preparations, pre_rotations)
     pinv = np.linalg.pinv(design)
@@ -144,12 +144,24 @@ def tomography(populations: np.ndarray, channel_out: np.ndarray, readout, beta_c
                 "exact": (exact[:, t].mean(axis=0), boot_exact)}
         for name, (r, boot) in fits.items():
             f1, f2 = f1_f2(r)
-            lo = hi = np.nan
-            if boot is not None:
-                lo, hi = np.quantile(f_gate(boot), [0.025, 0.975])
             rows.append({"t_index": t, "estimator": name, "R": r, "F1": f1, "F2": f2, "F_gate": f_gate(r),
-                         "F_gate_ci_low": lo, "F_gate_ci_high": hi, "P_leak": leaked(r)})
+                         "P_leak": leaked(r), **bootstrap_intervals(boot)})
     return rows
+
+
+def bootstrap_intervals(boot: np.ndarray | None, level: float = 0.95) -> dict[str, float]:
+    """Percentile intervals ``{q}_ci_low``, ``{q}_ci_high`` of F1, F2 and F_gate over bootstrap R (n, 9, 4).
+
+    ``level``: the central probability (0.95: the 2.5 and 97.5 percentiles). ``boot`` None (an estimator
+    without resamples): every bound NaN.
+    """
+    if boot is None:
+        return {f"{q}_ci_{side}": np.nan for q in ("F1", "F2", "F_gate") for side in ("low", "high")}
+    f1, f2 = f1_f2(boot)
+    out = {}
+    for q, values in (("F1", f1), ("F2", f2), ("F_gate", (f1 + f2 + 1) / 3)):
+        out[f"{q}_ci_low"], out[f"{q}_ci_high"] = np.quantile(values, [(1 - level) / 2, (1 + level) / 2])
+    return out
 
 
 def idle_model(t_us: np.ndarray, t1_us: float, tphi_us: float) -> dict[str, np.ndarray]:

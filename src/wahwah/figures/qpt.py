@@ -30,8 +30,9 @@ def plot_fidelities(table: pd.DataFrame, quantities: list[str]):
     """One column per t_g, one row per quantity, against t_i (us); the paper's panel letters.
 
     Fig. 4: (b)-(d) the three t_g (the pulse-sequence schematic (a) omitted); Fig. S5: (a)-(c) F1 and
-    (d)-(f) F2. Only F_gate has bootstrap intervals in the table. Grey lines at 0 and 1: the physical
-    range, which the unconstrained least-squares estimate may leave (SPAM at t_i = 0, noise at long t_i).
+    (d)-(f) F2. Bars: the least-squares estimate's 95 % bootstrap interval (``{q}_ci_low``, ``{q}_ci_high``)
+    where the table has it. Grey lines at 0 and 1: the physical range, which the unconstrained
+    least-squares estimate may leave (SPAM at t_i = 0, noise at long t_i); drawn unclipped.
     """
     tgs = sorted(table.tg_ns.unique())
     fig, axes = plt.subplots(len(quantities), len(tgs), figsize=(3.3 * len(tgs) + 2.4, 2.9 * len(quantities)),
@@ -67,6 +68,8 @@ def plot_fidelities(table: pd.DataFrame, quantities: list[str]):
                 ax.set_xlabel(r"idle time $t_i$ ($\mu$s)")
     handles, labels = axes[0, 0].get_legend_handles_labels()
     keys = [*fill_key("filled: least squares (the paper's estimator)", "open: CPTP fit"),
+            plt.Line2D([], [], ls="none", marker="|", ms=8, mew=0.7, color="0.3",
+                       label="bars: 95 % bootstrap interval (least squares)"),
             plt.Line2D([], [], color="0.3", lw=0.8, label="lines: exact process (no readout)"),
             plt.Line2D([], [], color="0.75", lw=0.6, ls=":", label="physical range [0, 1]")]
     axes[0, -1].legend(handles + keys, labels + [k.get_label() for k in keys], frameon=False, fontsize=6.5,
