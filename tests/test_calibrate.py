@@ -78,3 +78,27 @@ def test_bad_input_writes_nothing(tmp_path, capsys):
     assert main(["calibrate", TRUTH["device"], str(EXAMPLE / "user_chip.csv"), "--parameters", "lambda9:0.1",
                  "--out", str(out)]) == 1
     assert "--parameters" in capsys.readouterr().err and not out.exists()
+
+
+def test_design_on_the_posterior_quotes_intervals_and_marks_the_threshold(calibrated, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    fast = tmp_path / "fast.yaml"
+    fast.write_text(yaml.safe_dump({"landscape": {"optimiser_starts": 1, "optimiser_max_evals": 40}}))
+    args = ["design", str(calibrated / "crowded30_calibrated.yaml"), "--bias-point", "1", "--tg", "24", "--theta", "pi",
+            "--grid", "9", "--config", str(fast), "--posterior", str(calibrated / "posterior.json"), "--draws", "4"]
+    capsys.readouterr()
+    assert main(args) == 0
+    lines = {line.split()[0]: line for line in capsys.readouterr().out.splitlines() if "[" in line and "]:" in line}
+    # DRAG at 24 ns on this chip (2pi/|delta| = 33 ns) leaks whatever the draw: its whole interval is above 1e-3
+    assert "DRAG" in lines and lines["DRAG"].endswith("above the threshold 0.001")
+    drag_p2 = float(lines["DRAG"].split("max_phi P2b ")[1].split()[0])
+    wahwah_p2 = float(lines["Wah-Wah"].split("max_phi P2b ")[1].split()[0])
+    assert drag_p2 > 0.1 and wahwah_p2 < 1e-2 * drag_p2
+    error = float(lines["Wah-Wah"].split("gate error ")[1].split()[0])  # the median over the draws
+    assert main(args + ["--threshold", f"{error:.6e}"]) == 0  # a threshold inside the Wah-Wah pulse's interval
+    out = [line for line in capsys.readouterr().out.splitlines() if line.lstrip().startswith("Wah-Wah ")]
+    assert out[-1].endswith(f"CROSSES the threshold {float(f'{error:.6e}'):g}")
+    # the uncalibrated device does not carry the posterior mean: refused, one line, before any design
+    assert main(args[:1] + [TRUTH["device"]] + args[2:]) == 1
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "--posterior" in err and "posterior mean" in err

@@ -22,7 +22,11 @@ import yaml
 from wahwah.analysis.inference import MeasurementChain, Problem, fit, observable_spread, problem_from_config, summary
 from wahwah.config.configtools import ConfigError
 from wahwah.config.measurements import Measurements
-from wahwah.physics.parameters import with_parameters
+from wahwah.control.landscape import make_panel
+from wahwah.control.optimal import quality
+from wahwah.physics.device import resolve
+from wahwah.physics.parameters import PARAMETERS, supplement_values, with_parameters
+from wahwah.physics.pulses import MHZ_PER_RAD_NS
 
 _PROBLEM: Problem | None = None  # the problem the forked workers evaluate (set before the pool forks)
 
@@ -130,3 +134,39 @@ def predicted(problem: Problem, post: dict, names) -> dict[str, dict]:
         vals = np.array([d[n] for d in draws])
         out[n] = {"value": mean[n], "low": float(np.percentile(vals, 16)), "high": float(np.percentile(vals, 84))}
     return out
+
+
+def posterior_draws(raw: dict, posterior: dict, draws: int, seed: int) -> list[dict]:
+    """``draws`` device mappings of the Laplace posterior (``posterior.json``) about ``raw``, the device file with
+    the posterior mean written in: each parameter moved by (draw - mean), so an offset parameter is not counted twice.
+    Raise ValueError if ``raw`` does not carry the posterior mean (another device, or the uncalibrated one)."""
+    names, mean = posterior["parameters"], np.array(posterior["posterior_mean"], float)
+    unknown = [n for n in names if n not in PARAMETERS]
+    if unknown:
+        raise ValueError(f"unknown parameters {unknown}; allowed: {sorted(PARAMETERS)}")
+    now = supplement_values(raw, names)
+    for n, m in zip(names, mean):
+        if PARAMETERS[n].lower == 0.0 and abs(now[n] - m) > 1e-4 * max(abs(m), 1e-9):
+            raise ValueError(f"the device has {n} = {now[n]:.6g}, the posterior mean is {m:.6g}: pass the device "
+                             "file written with this posterior (wahwah calibrate's <name>_calibrated.yaml)")
+    theta = np.random.default_rng(seed).multivariate_normal(mean, np.array(posterior["covariance"], float), size=draws)
+    lower = np.array([PARAMETERS[n].lower for n in names])
+    theta = np.maximum(theta, np.where(np.isfinite(lower), lower + 1e-6, -np.inf))  # a coupling stays positive
+    return [with_parameters(raw, {n: now[n] + (t - m) for n, t, m in zip(names, row, mean)}) for row in theta]
+
+
+def design_interval(raws: list[dict], bias_point: int, tg_ns: float, theta: str, pulses: dict, numerics: dict,
+                    landscape_settings: dict, designed: dict) -> dict[str, dict]:
+    """max_phi P2b and gate error of each pulse of ``designed`` {name: (A_m, f_m MHz, beta ns, A_theta MHz)}, played
+    as designed on each device mapping of ``raws`` (posterior draws): {name: {quantity: {median, low, high, values}}}
+    with the 16-84 % range."""
+    values = {name: {"max_P2b": [], "gate_error": []} for name in designed}
+    for raw in raws:
+        panel = make_panel(resolve(raw, bias_point), tg_ns, theta, pulses, numerics, landscape_settings)
+        for name, (am, fm, beta, a) in designed.items():
+            q = quality(panel, panel.shape(am, fm, beta), a / MHZ_PER_RAD_NS)
+            for key in ("max_P2b", "gate_error"):
+                values[name][key].append(q[key])
+    return {name: {key: {"median": float(np.median(v)), "low": float(np.percentile(v, 16)),
+                         "high": float(np.percentile(v, 84)), "values": v} for key, v in per.items()}
+            for name, per in values.items()}

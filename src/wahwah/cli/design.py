@@ -6,12 +6,14 @@ Parses and formats only: the procedure is :func:`wahwah.control.design.design`.
 from __future__ import annotations
 
 import argparse
+import json
 
 import numpy as np
 import pandas as pd
 
-from wahwah.cli.common import (add_bias_point, add_config, add_device, add_tg, add_theta, columns_table, minimal_config,
-                               refuse, speed_limit_ns)
+from wahwah.analysis.calibrate import design_interval, posterior_draws
+from wahwah.cli.common import (add_bias_point, add_config, add_device, add_tg, add_theta, add_threshold, columns_table,
+                               minimal_config, refuse, speed_limit_ns)
 from wahwah.config.configtools import ConfigError, file_setting, validate
 from wahwah.config.devicefile import load_device_file
 from wahwah.control.design import Design, design
@@ -137,9 +139,48 @@ def print_optimal(args, d: Design) -> None:
         print(f"  wrote {args.waveform}")
 
 
+def posterior_devices(args, run_config) -> list[dict] | None:
+    """The device mappings of ``--draws`` posterior draws of ``--posterior`` (None without it); ConfigError."""
+    if not args.posterior:
+        return None
+    if args.draws < 2:
+        raise ConfigError(f"command line (--draws): {args.draws}; allowed: >= 2 (a 68 % interval)")
+    try:
+        post = json.loads(open(args.posterior).read())
+        raw = load_device_file(args.device, run_config["device_overrides"])
+        return posterior_draws(raw, post, args.draws, run_config["inference"]["predictive"]["seed"])
+    except (OSError, ValueError, KeyError) as exc:
+        raise ConfigError(f"command line (--posterior): {args.posterior}: {exc}") from None
+
+
+def interval_lines(d: Design, raws: list[dict], run_config: dict, args) -> list[str]:
+    """Each designed pulse played as designed on the posterior draws: median and 68 % interval, and whether the
+    interval lies below, above or across the threshold."""
+    row, zero = d.row, int(np.argmin(np.abs(d.Am)))
+    designed = {"Wah-Wah": tuple(row[f"{k}_opt"] for k in ("Am", "fm_MHz", "beta_ns", "A_theta_MHz")),
+                "DRAG": (0.0, 0.0, row["beta_ns_drag"], d.grid["A_theta_MHz"][zero, 0])}
+    if np.isfinite(row["Am_paper"]):
+        designed["Table S3"] = tuple(row[f"{k}_paper"] for k in ("Am", "fm_MHz", "beta_ns", "A_theta_MHz"))
+    spread = design_interval(raws, args.bias_point, args.tg, args.theta, run_config["pulses"], run_config["numerics"],
+                             run_config["landscape"], designed)
+    x = args.threshold
+    lines = [f"  over {len(raws)} posterior draws of {args.posterior} (the pulses as designed; median [16 %, 84 %]):"]
+    for name, per in spread.items():
+        text, verdicts = [], []
+        for key, label in (("max_P2b", "max_phi P2b"), ("gate_error", "gate error")):
+            q = per[key]
+            text.append(f"{label} {q['median']:.3e} [{q['low']:.3e}, {q['high']:.3e}]")
+            verdicts.append("above" if q["low"] > x else "below" if q["high"] <= x else "across")
+        verdict = ("CROSSES the threshold" if "across" in verdicts else "above the threshold" if "above" in verdicts
+                   else "below the threshold")
+        lines.append(f"  {name:<9}{'; '.join(text)}: {verdict} {x:g}")
+    return lines
+
+
 def run(args) -> int:
     try:
         run_config, device = design_settings(args)
+        raws = posterior_devices(args, run_config)
     except ConfigError as exc:
         return refuse(exc)
     land, settings = run_config["landscape"], run_config["optimal"]
@@ -167,6 +208,8 @@ def run(args) -> int:
         print(robust_table(d, settings["robust_MHz"]))
     if args.family == "optimal":
         print_optimal(args, d)
+    if raws is not None:
+        print("\n".join(interval_lines(d, raws, run_config, args)))
     if args.csv:
         write_table(args.csv, pd.DataFrame([row]),
                     {**d.keys, "device": args.device, "device_name": device.name, "landscape": land,
@@ -220,6 +263,13 @@ def add_parser(sub) -> None:
                         "0 <= D < |delta|: the robust Wah-Wah pulse (and with --family optimal the robust optimal "
                         "one, which --waveform then writes) beside the nominal optimum, both quoted nominal and "
                         "worst case (default: optimal.robust_MHz; offsets: optimal.robust_points)")
+    p.add_argument("--posterior", metavar="posterior.json",
+                   help="wahwah calibrate's (or the inference stage's) posterior, DEVICE.yaml being the device file "
+                        "written with it: also quote each pulse's max_phi P2b and gate error, played as designed, "
+                        "with a 68 %% interval over posterior draws, and mark an interval that crosses --threshold")
+    p.add_argument("--draws", type=int, default=20, metavar="N",
+                   help="posterior draws of --posterior (seed: inference.predictive.seed; default: %(default)s)")
+    add_threshold(p)
     p.add_argument("--waveform", metavar="OUT.csv",
                    help="with --family optimal: write its samples (results/waveforms/ columns, envelope "
                         "'optimal') to OUT.csv and its settings and numbers to OUT.csv.json")
