@@ -81,6 +81,6 @@ def test_default_truncation_converged_to_1e3(device, envelope):
 
 
 def test_three_levels_are_not_converged_for_drag(device):
-    """The paper's 3-level truncation misses the Stark shift of |2_b> by |3_b> (config/README.md)."""
+    """The paper's 3-level truncation misses the Stark shift of |2_b> by |3_b> (docs/modelling/device.md, "Levels beyond the listed couplings")."""
     diff = fig2_populations(device, "drag", 4) - fig2_populations(device, "drag", 3)
     assert np.max(np.abs(diff)) > 1e-2

@@ -3,10 +3,10 @@
 # control from results/waveforms/optimal_bias<b>.csv; the registry is
 # wahwah.experiments.robustness.FAMILIES) at each gate time: max_phi P2b and gate error against a
 # delta error, an amplitude error and Q_b frequency noise, the delta-error width, and the cost of the
-# AWG (clock, low-pass, DAC bits). Not part of `rule all` unless beyond.enabled (config/README.md,
-# "Robustness and AWG realism"). The bound: the shortest t_g of DRAG, Wah-Wah and optimal control
-# at each threshold against delta, one job per chunk of delta values (config/README.md,
-# "Speed-limit map"):  snakemake --cores 2 beyond
+# AWG (clock, low-pass, DAC bits). Not part of `rule all` unless beyond.enabled
+# (docs/modelling/robustness.md). The bound: the shortest t_g of DRAG, Wah-Wah and optimal control
+# at each threshold against delta, one job per chunk of delta values
+# (docs/modelling/speed_limit_map.md, "The bound"):  snakemake --cores 2 beyond
 from wahwah.control.speed_settings import (bound_settings, check_bound, chunk, delta_grid, probe_settings,
                                            pulse_settings)
 from wahwah.experiments.robustness import FAMILIES

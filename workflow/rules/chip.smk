@@ -1,4 +1,4 @@
-# Beyond the paper: a chip of N transmons on one feedline (config/README.md, "Chips of N transmons").
+# Beyond the paper: a chip of N transmons on one feedline (docs/modelling/chip.md).
 # The collision map of every drive and spectator, pulses that protect several spectators at once, and
 # simultaneous gates and RB of a pair, on the chip's own device file (chip.device). Not part of
 # `rule all` unless chip.enabled:  snakemake --cores 2 chip
@@ -8,9 +8,9 @@ CHIP_TARGETS = []  # each part below adds what the target builds
 
 # --- collision map and multi-spectator design ------------------------------------------------
 # One job per drive (its designs and their leakage on every spectator, control/chip.py), then the
-# tables (collisions, designs, multi-spectator gains) and figure chip_map (config/README.md, "Chips
-# of N transmons"). Settings: chip.collisions, chip.design, and the landscape probe, pulses, numerics
-# and optimal sections (experiments.chip.settings_of).
+# tables (collisions, designs, multi-spectator gains) and figure chip_map (docs/modelling/chip.md).
+# Settings: chip.collisions, chip.design, and the landscape probe, pulses, numerics and optimal
+# sections (experiments.chip.settings_of).
 from wahwah.config.devicefile import load_device_file
 from wahwah.experiments.chip import settings_of as chip_settings_of
 

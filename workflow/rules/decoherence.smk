@@ -1,5 +1,5 @@
 # Open-system engine: gate superoperators (cached), Ramsey/echo (Table S2), virtual-Z
-# calibration and true idling. Settings: config `decoherence` (config/README.md).
+# calibration and true idling. Settings: config `decoherence` (docs/modelling/decoherence.md).
 
 DEC = RUN["decoherence"]
 DEC_GATES = f"results/gates/bias{DEC['bias_point']}.csv"

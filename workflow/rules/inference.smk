@@ -1,5 +1,5 @@
 # Inference (issue 13): the uncertain couplings fitted to Figs. 2, S2, S3, Table S3 and the phases;
-# RB and QPT predicted, held out. Settings: config `inference` (config/README.md, "Inference").
+# RB and QPT predicted, held out. Settings: config `inference` (docs/modelling/inference.md).
 # It always runs on the supplement's model (SUPPLEMENT_DEVICE), whatever `model` says.
 
 # inference.loo is issue 20's study (inference_loo.smk), not a setting of these rules: left out of their params

@@ -1,6 +1,6 @@
 # The RB number as the experiment measured it (issue 19): exact leakage rates and decay eigenvalues beside
 # every fit (§1), the paper's protocol repeated (§2). Settings: config `rb` and `protocol`
-# (config/README.md, "RB: exact quantities and the paper's protocol").
+# (docs/modelling/rb.md, "The paper's protocol, repeated").
 
 
 rule rb_exact:

@@ -1,6 +1,6 @@
 # Process tomography of idling Q_b (Figs. 4, S5): simulation per t_g (all scenarios), readout and
 # inversion (least squares, CPTP, exact), tables, figures and scorecard rows.
-# Settings: config `qpt` (config/README.md, "Process tomography").
+# Settings: config `qpt` (docs/modelling/qpt.md).
 
 QPT = RUN["qpt"]
 QPT_TG = [f"{float(t):g}" for t in QPT["gate_times_ns"]]

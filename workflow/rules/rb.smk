@@ -1,6 +1,6 @@
 # Randomized benchmarking (Figs. 3, S4): sequences, the RB gate set with its virtual-Z phases,
 # pulse-level simulation per (t_g, Pauli set), fits, tables, figures, scorecard rows.
-# Settings: config `rb` (config/README.md, "Randomized benchmarking").
+# Settings: config `rb` (docs/modelling/rb.md).
 
 RB = RUN["rb"]
 RB_TG = [f"{float(t):g}" for t in RB["gate_times_ns"]]

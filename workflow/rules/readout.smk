@@ -1,6 +1,6 @@
 # Readout (issue 9): 1-2 DRAG pulses, the dispersive measurement model and its beta calibration,
 # and the pulse tune-up sequence, at rb.bias_point. Settings: config `readout`
-# (config/README.md, "Readout (issue 9)").
+# (docs/modelling/readout.md).
 
 RO = RUN["readout"]
 RO_BIAS = RUN["rb"]["bias_point"]

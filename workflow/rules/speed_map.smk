@@ -2,7 +2,7 @@
 # pulses meet max_phi P2b <= speed_map.max_P2b and gate error <= speed_map.max_gate_error,
 # against delta = f12_b - f01_a (Q_b's f01 swept). One job per chunk of delta values, then a
 # concatenation and the figure. Not part of `rule all` unless speed_map.enabled (it costs
-# minutes; config/README.md, "Speed-limit map"):  snakemake --cores 2 speed_limit_map
+# minutes; docs/modelling/speed_limit_map.md):  snakemake --cores 2 speed_limit_map
 from wahwah.config.configtools import file_setting
 from wahwah.control.speed_settings import (bias_point_deltas, check_settings, chunk, delta_grid, probe_settings,
                                            pulse_settings)

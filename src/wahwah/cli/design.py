@@ -251,7 +251,7 @@ def add_parser(sub) -> None:
                         "columns) and its settings to OUT.csv.json")
     p.add_argument("--family", choices=["wahwah", "optimal"], default="wahwah",
                    help="wahwah: the Wah-Wah optimum beside DRAG; optimal: also a sine-series pulse optimised as "
-                        "played (config key optimal; config/README.md, 'Optimal pulses'), all three quoted from "
+                        "played (config key optimal; docs/modelling/optimal.md), all three quoted from "
                         "their samples at pulses.sample_rate_GSps (default: %(default)s)")
     p.add_argument("--basis", type=int, default=None, metavar="K",
                    help="sine terms per quadrature of --family optimal, 2 <= K <= t_g x sample rate "

@@ -60,7 +60,7 @@ def add_parser(sub) -> None:
                     "(every t_g), the optimised Wah-Wah pulse (speed_map's coarse grid and optimiser, bisected) and "
                     "the optimal sine-series pulse (as played, bisected below Wah-Wah's) keep max_phi P2b and the "
                     "gate error <= --threshold at the bias point's delta; the beyond stage's bound for one delta "
-                    "(config/README.md, 'Speed-limit map').")
+                    "(docs/modelling/speed_limit_map.md, 'The bound').")
     add_device(p)
     add_bias_point(p)
     add_threshold(p)

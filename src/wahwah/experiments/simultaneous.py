@@ -1,4 +1,4 @@
-"""Simultaneous gates and simultaneous RB of a pair of transmons (issue 15; config/README.md, "Chips of N transmons").
+"""Simultaneous gates and simultaneous RB of a pair of transmons (issue 15; docs/modelling/chip.md).
 
 Gates: both carriers' pi (or pi/2) pulses played at once, each transmon under both fields
 (:mod:`wahwah.physics.multitone`), in its own qubit frame; the error up to a virtual Z and the

@@ -112,7 +112,7 @@ def plot_predictions(data: pd.DataFrame):
         d = quoted[quoted.model == model]
         yy = np.array([y[n] for n in d.quantity]) + (0.15 if model == "calibrated" else -0.15)
         ax.plot(np.clip(d.pull, -12, 12), yy, ls="none", ms=4, **style)
-        if model == "calibrated":  # the 68 % interval (it need not straddle the point: see config/README.md)
+        if model == "calibrated":  # the 68 % interval (it need not straddle the point: see docs/modelling/inference.md)
             ax.hlines(yy, np.clip(d.pull_low, -12, 12), np.clip(d.pull_high, -12, 12), color=style["color"], lw=1)
     ax.axvspan(-1, 1, color="#2ca02c", alpha=0.12, label="within the paper's 1 sd")
     train_end = sum(quoted[quoted.model == "calibrated"].role == "train") - 0.5

@@ -192,7 +192,7 @@ def rb_scorecard(eps: pd.DataFrame, extrapolation: pd.DataFrame, main_tg: float,
         rows.append(row(f"... leakage-model EPS (paper's estimator), {tag}", 0.05 if main else np.nan,
                         _at_shortest(drag, "leakage").eps, "1", "supplement, RB"))
         rows.append(row(f"... leakage-model asymptote A, {tag}", 0.33 if main else np.nan,
-                        _at_shortest(drag, "leakage").A, "1", "supplement, RB (at 't_s = 36 ns', see config/README)"))
+                        _at_shortest(drag, "leakage").A, "1", "supplement, RB (at 't_s = 36 ns', see docs/modelling/rb.md)"))
         for params in ("paper", "optimised"):
             ww = select_case(at, "qb", "alternating", "drag", "wahwah", other_parameters=params)
             qa = select_case(at, "qa", "alternating", "wahwah", "drag", target_parameters=params)

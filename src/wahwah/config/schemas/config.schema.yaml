@@ -466,7 +466,7 @@ properties:
     default: {}
     description: >-
       beyond the paper: shortest t_g at which DRAG and optimised Wah-Wah Q_a pulses meet the leakage and
-      gate-error thresholds, against delta (target speed_limit_map; config/README.md, "Speed-limit map")
+      gate-error thresholds, against delta (target speed_limit_map; docs/modelling/speed_limit_map.md)
     properties:
       enabled: {type: boolean, default: false, description: "true: rule all builds the map too"}
       bias_point: {type: integer, default: 1, description: everything but Q_b's f01 as at this bias point}
@@ -521,7 +521,7 @@ properties:
     default: {}
     description: >-
       beyond the paper: robustness of the pulse families to delta, amplitude and Q_b frequency errors, and the
-      cost of an AWG's playback (target beyond; config/README.md, "Robustness and AWG realism")
+      cost of an AWG's playback (target beyond; docs/modelling/robustness.md)
     properties:
       enabled: {type: boolean, default: false, description: "true: rule all builds the robustness table and figure"}
       bias_point: {type: integer, default: 1, description: operating points of this bias point (one of bias_points)}
@@ -573,7 +573,7 @@ properties:
         default: {}
         description: >-
           the quantum speed limit: shortest t_g of DRAG, Wah-Wah and optimal control at each threshold, against
-          delta (speed_map's bias point, search and landscape; config/README.md, "Speed-limit map")
+          delta (speed_map's bias point, search and landscape; docs/modelling/speed_limit_map.md, "The bound")
         properties:
           thresholds:
             type: array
@@ -621,7 +621,7 @@ properties:
     type: object
     additionalProperties: false
     default: {}
-    description: calibration of the uncertain couplings on the training data (config/README.md, "Inference")
+    description: calibration of the uncertain couplings on the training data (docs/modelling/inference.md)
     properties:
       enabled: {type: boolean, default: true, description: "the inference stage (fit, profile, predictive RB/QPT, predictions, sensitivity, the scorecard's `calibrated_value`)"}
       parameters:
@@ -769,9 +769,9 @@ properties:
     additionalProperties: false
     default: {}
     description: >-
-      beyond the paper: a chip of N transmons on one feedline (target chip; config/README.md, "Chips of N
-      transmons"): the collision map of every drive and spectator, pulses that protect several spectators at
-      once, simultaneous gates and simultaneous RB of a pair
+      beyond the paper: a chip of N transmons on one feedline (target chip; docs/modelling/chip.md): the
+      collision map of every drive and spectator, pulses that protect several spectators at once,
+      simultaneous gates and simultaneous RB of a pair
     properties:
       enabled: {type: boolean, default: false, description: "true: rule all builds the chip stage too"}
       device: {type: string, default: config/devices/four_transmon_example.yaml, description: the chip's device file (any number >= 2 of transmons)}
@@ -863,7 +863,7 @@ properties:
     default: {}
     description: >-
       optimal Q_a pulses of `wahwah design --family optimal`: a sine series per quadrature, optimised as played
-      (zero-order hold at pulses.sample_rate_GSps) by multi-start L-BFGS-B (config/README.md, "Optimal pulses")
+      (zero-order hold at pulses.sample_rate_GSps) by multi-start L-BFGS-B (docs/modelling/optimal.md)
     properties:
       basis: {type: integer, minimum: 2, default: 12, description: "sine terms sin(k pi t / t_g), k = 1..K, per quadrature; >= 2 (k = 1 the even lobe, k = 2 the odd DRAG-like term), <= t_g * sample rate"}
       max_amplitude_MHz: {$ref: "#/$defs/positive", default: 100.0, description: bound on |Omega| / 2pi of the played samples (soft penalty)}
