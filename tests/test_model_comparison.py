@@ -50,10 +50,12 @@ def test_pair_observables_reduce_to_the_product_model(setup_raw):
     assert bus.simulate(setup, raw, ends).keys() == product.keys()  # J = 0: the product model itself
     paired = {**bus.strobe_observables(setup, resolve(raw, 1)), **bus.qa_phase_observables(setup, resolve(raw, 1)),
               **bus.leakage_observables(setup, raw, resolve(raw, 1), ends)}
-    weak = bus.simulate(setup, with_bus(raw, 1e-9), ends)
-    assert weak.keys() == product.keys()
     for k, v in paired.items():  # the pair simulation at J = 0 is the product model's
         assert np.allclose(v, product[k], atol=1e-9), k
+    weak = bus.simulate(setup, with_bus(raw, 0.01), ends)  # 10 kHz: continuous in J (no ill-defined phase)
+    assert weak.keys() == product.keys()
+    for k, v in weak.items():
+        assert np.allclose(v, product[k], atol=0.01 if k.startswith("phase_") else 1e-3), k
 
 
 def test_bus_coupling_moves_the_spectator_phases_and_leakage(setup_raw):

@@ -390,6 +390,18 @@ figures:
       the inflation each group needs (log axis; 1 = none), and the profile of the negative log posterior
       along the profiled coupling (others re-fitted) with the free fit from a side valley (triangle).
       Nothing held out enters a fit or the choice of the default model.
+  model_comparison:
+    shows: whether a piece of missing physics, fitted on the training data, brings the held-out numbers to the paper
+    caption: >-
+      Candidate missing physics (issue 20 §2). Rows: the supplement's model (grey, nothing fitted), the
+      calibrated model (red, the inference stage's posterior) and each device extension fitted with the
+      couplings on the same training data (blue; bus: the Q_a-Q_b exchange J through the bus resonator).
+      First panel: the training chi-squared (dotted, the number of observations); second: the Laplace
+      log-evidence relative to the calibrated model (higher is better supported). Then the held-out RB
+      and QPT numbers at each model's posterior mean with the 68 % range of a few posterior draws, at the
+      leave-one-group-out stage's reduced counts (the same sequences for every model; grey band, the
+      paper's value +- 1 sd). The RB and QPT simulations are the product model's at each model's
+      parameters: the exchange enters them only through the refitted couplings. Nothing held out enters a fit.
 
 tables:  # name -> what the table holds (a few words)
   scorecard: "every number the paper quotes beside the simulated one"
@@ -422,3 +434,4 @@ tables:  # name -> what the table holds (a few words)
   qpt_distribution: "QPT repeated with fresh seeds: F_gate and its difference to true idling per repeat, t_i, estimator"
   qpt_distribution_summary: "the difference's distribution per scenario: median, 2.5/97.5 %, percentile of zero, null"
   inference_loo: "per variant (all groups, one left out, discrepancy): posterior, dropped-group chi-squared, inflations, held-out predictions"
+  model_comparison: "per model (supplement, calibrated, each extension): parameters, training chi-squared, Laplace evidence, BIC, held-out predictions beside the paper"

@@ -8,8 +8,8 @@ and trains as the product model; :func:`wahwah.physics.extensions.coupled_pair`)
 * Figs. 2 / S2: both transmons' final populations (marginals) after the four Q_a pulses, Q_a from |0>,
   Q_b from (|0> + i|1>)/sqrt2; pulse j carries the phase j phi on both transmons (one drive);
 * Fig. S3 and Table S3 at bias points 2-3: the max over the phases of the final P2b;
-* the virtual-Z phases: the spectator's |1> relative to |0> after one pulse, the driven transmon from |0>,
-  in the spectator's qubit frame.
+* the virtual-Z phases: the phase of the spectator's coherence after one pulse (the driven transmon from
+  |0>, its final levels summed over), in the spectator's qubit frame.
 
 Kept from the product model: the calibrations (A_theta, beta) and the DRAG beta observables: the
 calibrated transmon's partner sits in |0>, where J only dresses |1a0b>, |0a1b> (detuned by
@@ -68,10 +68,16 @@ def marginals(psi: np.ndarray, levels: int) -> tuple[np.ndarray, np.ndarray]:
 
 def spectator_phase_deg(u: np.ndarray, levels: int, spectator: str, energy_1: float, tg_ns: float) -> float:
     """|Rz angle| (deg) of the spectator's |1> relative to |0> after pulse u (pair, carrier frame), the driven
-    transmon in |0>: arg <0,1|u|0,1> - arg <0,0|u|0,0> in the spectator's qubit frame (E_1: its carrier-frame
-    level-1 energy); for u = u_a x u_b this is :func:`observables.induced_phase_rad` of the spectator's."""
-    one = levels * (spectator == "qa") + (spectator == "qb")  # index of |1 spectator, 0 driven>
-    alpha = np.angle(u[one, one]) - np.angle(u[0, 0]) + energy_1 * tg_ns
+    transmon from |0>: the phase of c = sum_k <k,1|u|0,1> <k,0|u|0,0>^* (k: the driven transmon's final level;
+    the spectator's coherence, its Q_a-outcome branches summed, without the spectator's own transitions) in
+    its qubit frame (E_1: its carrier-frame level-1 energy). For u = u_a x u_b, c = u_b[1,1] u_b[0,0]^*:
+    :func:`observables.induced_phase_rad` of the spectator's propagator."""
+    k = np.arange(levels)
+    if spectator == "qb":  # Q_a (driven) first in the tensor
+        c = np.sum(u[k * levels + 1, 1] * np.conj(u[k * levels, 0]))
+    else:
+        c = np.sum(u[levels + k, levels] * np.conj(u[k, 0]))
+    alpha = np.angle(c) + energy_1 * tg_ns
     return float(abs(np.rad2deg(np.angle(np.exp(1j * alpha)))))
 
 
