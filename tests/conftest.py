@@ -97,13 +97,15 @@ def _smoke_base(config) -> Path:
     return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
 
 
-def pytest_collection_modifyitems(session, config, items):
+def pytest_collection_finish(session):
     """Start the shared smoke build in the background as soon as a selected test needs it.
 
     The build (two cores for a few minutes) then overlaps the unit tests instead of waiting for the
-    alphabetically last modules; the ``smoke_build`` fixture waits for it.
+    alphabetically last modules; the ``smoke_build`` fixture waits for it. Runs after ``-k``/``-m``
+    deselection, so a selection without such a test builds nothing.
     """
-    if any("smoke_build" in getattr(item, "fixturenames", ()) for item in items):
+    config = session.config
+    if any("smoke_build" in getattr(item, "fixturenames", ()) for item in session.items):
         thread = threading.Thread(target=_build_quietly, args=(_smoke_base(config),), daemon=True)
         thread.start()
         config.stash[_BUILD] = thread

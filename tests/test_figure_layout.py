@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from wahwah.figures.style import layout_problems, plt, save, saved_problems
+from wahwah.figures.style import REPRODUCIBLE_METADATA, layout_problems, plt, save, saved_problems
 
 
 def _clean():
@@ -71,6 +71,26 @@ def test_save_records_the_problems_in_the_png(tmp_path):
         save(fig, tmp_path / "f.pdf", tmp_path / "f.png")
     assert saved_problems(tmp_path / "f.png") == ["axis label 'speed' has no unit"]
     assert (tmp_path / "f.pdf").stat().st_size > 0
+
+
+def test_save_freezes_the_layout_on_a_grid(tmp_path):
+    """Same data, same PDF bytes: once saved, the axes stay where constrained layout put them, snapped to
+    1e-6 of the figure, so no solver runs again with its address-dependent rounding (a second save of the
+    same figure gives the same bytes; with the engine still on, each draw moves the axes)."""
+    import numpy as np
+
+    fig, axes = plt.subplots(1, 2, figsize=(5, 2.5), layout="constrained")
+    for ax in axes:
+        ax.plot([0, 1], [0, 1])
+        ax.set_xlabel("time (ns)")
+        ax.set_ylabel("population $P_1$")
+    fig.colorbar(axes[1].imshow([[0.0, 1.0]]), ax=axes[1], label="leakage (1)")
+    save(fig, tmp_path / "a.pdf", tmp_path / "a.png")
+    for ax in fig.axes:
+        bounds = np.array(ax.get_position(original=True).bounds) * 1e6
+        assert np.allclose(bounds, np.round(bounds), rtol=0, atol=1e-6)
+    fig.savefig(tmp_path / "b.pdf", bbox_inches="tight", metadata=REPRODUCIBLE_METADATA["pdf"])
+    assert (tmp_path / "a.pdf").read_bytes() == (tmp_path / "b.pdf").read_bytes()
 
 
 def test_every_smoke_figure_obeys_the_layout_rules(smoke_build):

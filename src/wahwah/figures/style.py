@@ -211,6 +211,20 @@ def _has_unit(text: str) -> bool:
         re.search(p, text) for p in UNITLESS)
 
 
+def freeze_layout(fig, grid: float = 1e-6) -> None:
+    """Fix a drawn figure's axes where its layout engine put them, snapped to ``grid`` (figure fraction).
+
+    Constrained layout's solver (kiwisolver) orders its variables by memory address, so the same figure
+    lands at positions that differ from process to process in the 13th digit, and a PDF (ten decimals)
+    differs in bytes. Snapping to 1e-6 (a thousandth of a pixel) and switching the engine off makes
+    the files a function of the data alone.
+    """
+    for ax in fig.axes:
+        box = ax.get_position(original=True)
+        ax.set_position(np.round(np.array(box.bounds) / grid) * grid)
+    fig.set_layout_engine("none")
+
+
 def save(fig, pdf: str | Path, png: str | Path) -> None:
     """Write a figure as PDF and PNG, each atomically, without timestamps, and close it.
 
@@ -220,6 +234,7 @@ def save(fig, pdf: str | Path, png: str | Path) -> None:
     problems = layout_problems(fig)
     for problem in problems:
         warnings.warn(f"{Path(png).name}: {problem}", stacklevel=2)
+    freeze_layout(fig)
     metadata = {"pdf": REPRODUCIBLE_METADATA["pdf"],
                 "png": {**REPRODUCIBLE_METADATA["png"], LAYOUT_KEY: json.dumps(problems)}}
     for path in (pdf, png):
