@@ -61,6 +61,6 @@ def plot_comparison(data: pd.DataFrame):
         ax.xaxis.set_major_locator(MaxNLocator(4))
         ax.set_yticks(range(len(order)), order if k % 3 == 0 else [""] * len(order), fontsize=7)
         ax.set_ylim(len(order) - 0.5, -0.5)
-    fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=5, frameon=False,
-               bbox_to_anchor=(0.5, -0.05))
+    fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=6, frameon=False,
+               bbox_to_anchor=(0.5, 1.0))
     return fig
