@@ -199,7 +199,10 @@ figures:
       the threshold of the robustness width. (c, d) max_φ P2b and gate error (up to a virtual Z) at
       nominal, δ ± {rob_delta} MHz, A_θ ± {rob_amp_pct} %, averaged over Q_b's quasi-static frequency
       noise, and played by an AWG: zero-order hold at {rob_rate} GS/s, a {rob_bw} MHz {rob_filter}
-      low-pass, {rob_bits}-bit DAC and all together; nothing re-calibrated. Optional (beyond.enabled).
+      low-pass, {rob_bits}-bit DAC and all together; nothing re-calibrated. Line style (a, b) and shade
+      (c, d): t_g; circles π, squares π/2. Hatched: below 10⁻⁷, where the optimised families' values
+      are set by their optimisers' resolution and scatter between cases and t_g without a trend (as in
+      figure speed_limit). Optional (beyond.enabled).
 
   quantum_speed_limit:
     shows: shortest t_g of DRAG, Wah-Wah and optimal control vs δ, two thresholds
@@ -336,11 +339,11 @@ figures:
   predictions:
     shows: both models against the paper, train and held out apart
     caption: >-
-      Left: every quantity with a paper value as (model − paper) / the paper's uncertainty, for the
+      (a) Every quantity with a paper value as (model − paper) / the paper's uncertainty, for the
       supplement's model (open circles) and the calibrated model (squares, with the 68 % interval from
       {inf_draws} posterior draws); above the line the training data (fitted), below the held-out RB and
-      QPT numbers (predicted, never fitted). Right: held-out RB error per step, model against paper (log
-      axes). The calibrated values are the posterior mean with the stages' full counts (t_g = {inf_tg} ns).
+      QPT numbers (predicted, never fitted). (b) Held-out RB error per step, model against paper (log
+      axes; horizontal bars the paper's 1 sd, vertical lines the calibrated model's 68 % interval). The calibrated values are the posterior mean with the stages' full counts (t_g = {inf_tg} ns).
 
   sensitivity:
     shows: headline numbers against ±1 prior width of each parameter

@@ -6,11 +6,54 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wahwah.figures.style import annotate_apart, plt, typeset
+import re
+
+from wahwah.figures.style import annotate_apart, panel_letter, plt, typeset
 
 MODEL_STYLE = {"supplement": {"marker": "o", "mfc": "white", "color": "#7f7f7f", "label": "supplement model"},
                "calibrated": {"marker": "s", "color": "#d62728", "label": "calibrated model"}}
 ROLE_LABEL = {"train": "train (fitted)", "held_out": "held out (predicted)"}
+
+
+ANGLES = {"pi": r"$\pi$", "pi2": r"$\pi/2$"}
+TRANSMONS = {"qa": "$Q_a$", "qb": "$Q_b$"}
+OTHER = {"qa": "$Q_b$", "qb": "$Q_a$"}
+FAMILIES = {"drag": "DRAG", "wahwah": "Wah-Wah"}
+MAX_P2B = r"$\max_\varphi P_2^b$"
+F_GATE = r"$F_\mathrm{gate}$"
+# quantity names of the inference and prediction tables -> typeset words (a pattern's groups fill its label)
+QUANTITY_PATTERNS = [
+    (r"fig2_drag_pi_leaked_fraction", lambda: r"Fig. 2: leaked fraction, DRAG $\pi$"),
+    (r"fig(2|S2)_(drag|wahwah)_(pi|pi2)_P2(a|b)",
+     lambda f, fam, a, t: f"Fig. {f}: $P_2^{t}$, {FAMILIES[fam]} {ANGLES[a]}"),
+    (r"figS3_(pi|pi2)_max_P2b", lambda a: f"Fig. S3: {MAX_P2B}, Table S3 {ANGLES[a]}"),
+    (r"bias(\d)_(drag|wahwah)_(pi|pi2)_max_P2b",
+     lambda b, fam, a: f"bias point {b}: {MAX_P2B}, {FAMILIES[fam]} {ANGLES[a]}"),
+    (r"phase_(qa|qb)_(drag|wahwah)_(pi|pi2)_deg",
+     lambda q, fam, a: f"{TRANSMONS[q]} phase per {OTHER[q]} {FAMILIES[fam]} {ANGLES[a]} (deg)"),
+    (r"beta_(qa|qb)_drag_tg(\d+)_ns", lambda q, tg: rf"$\beta$ of {TRANSMONS[q]} DRAG, $t_g$ = {tg} ns (ns)"),
+    (r"rb_(qa|qb)_baseline_eps", lambda q: f"RB {TRANSMONS[q]} alone: EPS"),
+    (r"rb_(qa|qb)_intercept", lambda q: f"RB {TRANSMONS[q]} alone: EPS at $t_s$ = 0"),
+    (r"rb_(qa|qb)_standard_A", lambda q: f"RB {TRANSMONS[q]} alone: $A$"),
+    (r"rb_qb_alt_drag_A", lambda: "RB $Q_b$, $Q_a$ DRAG alternating: $A$ (leakage fit)"),
+    (r"rb_qb_alt_(drag|wahwah)_(eps|A)(_leakage)?",
+     lambda fam, x, leak: f"RB $Q_b$, $Q_a$ {FAMILIES[fam]} alternating: {'EPS' if x == 'eps' else '$A$'}"
+                          + (" (leakage fit)" if leak else "")),
+    (r"rb_qa_alt_wahwah_eps", lambda: "RB $Q_a$ Wah-Wah, $Q_b$ alternating: EPS"),
+    (r"qpt_wahwah_max_diff", lambda: r"QPT: max $|\Delta F_\mathrm{gate}|$, Wah-Wah to true idling"),
+    (r"qpt_drag_(F1|F2)?_?shortfall",
+     lambda f: f"QPT: {f'$F_{f[1]}$' if f else F_GATE} shortfall under $Q_a$ DRAG"),
+    (r"qpt_drag_P_leak", lambda: r"QPT: $P_\mathrm{leak}$ under $Q_a$ DRAG"),
+]
+
+def quantity_label(name: str) -> str:
+    """The typeset words of a quantity name of the prediction tables (:data:`QUANTITY_PATTERNS`; else
+    :func:`~wahwah.figures.style.typeset`)."""
+    for pattern, label in QUANTITY_PATTERNS:
+        m = re.fullmatch(pattern, name)
+        if m:
+            return label(*m.groups())
+    return typeset(name)
 
 
 def _gauss(x: np.ndarray, mean: float, sd: float) -> np.ndarray:
@@ -120,11 +163,15 @@ def plot_predictions(data: pd.DataFrame):
     # the y axis is inverted: "bottom" puts a label above the line, "top" below it
     ax.text(12.3, train_end - 0.15, ROLE_LABEL["train"], ha="right", va="bottom", fontsize=7)
     ax.text(12.3, train_end + 0.15, ROLE_LABEL["held_out"], ha="right", va="top", fontsize=7)
-    ax.set_yticks(range(len(names)), [n.replace("_", " ") for n in names], fontsize=7)
+    ax.set_yticks(range(len(names)), [quantity_label(n) for n in names], fontsize=7)
     ax.invert_yaxis()
     ax.set_xlim(-12.5, 12.5)
     ax.set_xlabel(r"pull: (model $-$ paper) / paper's uncertainty (clipped at $\pm$12)")
-    ax.legend(frameon=False, fontsize=7, loc="lower left")
+    interval = plt.Line2D([], [], color=MODEL_STYLE["calibrated"]["color"], lw=1,
+                          label="68 % interval (calibrated)")
+    # upper left: the train rows' pulls are within a few sd, so that corner is empty
+    ax.legend(handles=[*ax.get_legend_handles_labels()[0], interval], frameon=False, fontsize=7, loc="upper left")
+    panel_letter(ax, "a")
     eps = data[(data.role == "held_out") & data.quantity.str.contains("eps") & (data.paper_value > 0)]
     for model, style in MODEL_STYLE.items():
         d = eps[eps.model == model]
@@ -133,12 +180,18 @@ def plot_predictions(data: pd.DataFrame):
             bx.vlines(d.paper_value, d.ci68_low, d.ci68_high, color=style["color"], lw=1)
     lim = [2e-3, 0.3]
     bx.plot(lim, lim, "k:", lw=0.8, label="model = paper")
-    bx.legend(frameon=False, fontsize=7, loc="upper left")
+    bars = [plt.Line2D([], [], ls="none", marker="_", ms=8, mew=1, color="0.3",
+                       label="horizontal bars: the paper's 1 sd"),
+            plt.Line2D([], [], ls="none", marker="|", ms=8, mew=1, color=MODEL_STYLE["calibrated"]["color"],
+                       label="vertical line: calibrated 68 % interval")]
+    bx.legend(handles=[*bx.get_legend_handles_labels()[0], *bars], frameon=False, fontsize=7, loc="upper left")
+    panel_letter(bx, "b")
     bx.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="paper EPS (fraction)", ylabel="model EPS (fraction)",
            title="held-out RB error per step")
     fig.tight_layout()
-    annotate_apart(bx, [(r.quantity.replace("rb_", "").replace("_", " "), (r.paper_value, r.value))
-                        for r in eps[eps.model == "calibrated"].itertuples()])
+    short = {r.quantity: quantity_label(r.quantity).removeprefix("RB ").replace(": EPS", "").replace(" alternating", " alt.")
+             for r in eps.itertuples()}
+    annotate_apart(bx, [(short[r.quantity], (r.paper_value, r.value)) for r in eps[eps.model == "calibrated"].itertuples()])
     return fig
 
 
@@ -163,7 +216,7 @@ def plot_sensitivity(data: pd.DataFrame):
         unit = d.unit.iloc[0]
         unit = "dimensionless" if unit in ("1", "") else unit
         ax.set_xlabel(f"change ({unit})", fontsize=7)
-        ax.set_title(f"{q.replace('_', ' ')} (centre {d.value_centre.iloc[0]:.3g}"
+        ax.set_title(f"{quantity_label(q).removesuffix(f' ({unit})')} (centre {d.value_centre.iloc[0]:.3g}"
                      f"{'' if unit == 'dimensionless' else ' ' + unit})", fontsize=7)
     for ax in axes[len(quantities):]:
         ax.set_visible(False)
