@@ -180,3 +180,19 @@ def test_slope_on_the_leakage_transition_acts_as_the_coupling_at_its_frequency()
 def test_lorentzian_slope_prior():
     # lambda ~ 1 / (f_r - f): a drive below the resonator couples more strongly as f rises
     assert np.isclose(lorentzian_slope_per_GHz(1.2, 7.8181, 6.347), 1.2 / 1.4711)
+
+
+def test_bad_extension_in_the_run_stops_the_workflow_before_any_result(tmp_path):
+    """A negative line bandwidth given as device_overrides: one error naming the device file, the config file
+    that set it and the key; nothing written."""
+    import yaml
+    from smoke import copy_workflow
+    from test_workflow import snakemake
+
+    fresh = copy_workflow(tmp_path)
+    bad = fresh / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"device_overrides": {"extensions": {"line_bandwidth_MHz": -5.0}}}))
+    with pytest.raises(Exception, match=r"vesterinen2014\.yaml \(with device_overrides from .*bad\.yaml\): key "
+                                         r"'extensions\.line_bandwidth_MHz': got -5\.0; must be > 0"):
+        snakemake(fresh, configfiles=[bad])
+    assert not (fresh / "results").exists()
