@@ -141,3 +141,13 @@ def test_extension_parameters_are_refused_by_the_inference_stage(tmp_path):
     change = {"inference": {"parameters": [{"name": "bus_coupling_MHz", "width": 4.0}]}}
     msg = config_error(tmp_path, BASE, change, check_inference_config)
     assert "inference.parameters[0].name" in msg and "model comparison" in msg
+
+
+def test_leakage_check_pair_equals_product_without_the_bus(setup_raw):
+    setup, raw, _ = setup_raw
+    out = bus.qb_leakage_per_qa_pulse(setup, resolve(raw, 1))
+    for tag in ("pi", "pi2"):
+        assert out[f"qb_leak_per_qa_drag_{tag}_pair"] == pytest.approx(out[f"qb_leak_per_qa_drag_{tag}_product"], rel=1e-9)
+    assert out["qb_leak_per_qa_drag_pi_product"] > 0.05  # Fig. 2: four DRAG pi pulses leak ~50 %
+    coupled = bus.qb_leakage_per_qa_pulse(setup, resolve(with_bus(raw, 4.0), 1))
+    assert coupled["qb_leak_per_qa_drag_pi_pair"] != pytest.approx(coupled["qb_leak_per_qa_drag_pi_product"], rel=1e-3)

@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from common import inference_problem_of, logger
-from wahwah.analysis.model_comparison import CALIBRATED, SUPPLEMENT, fit_model, supplement_fit
+from wahwah.analysis.model_comparison import CALIBRATED, SUPPLEMENT, fit_model, leakage_check, supplement_fit
 from wahwah.io import write_json
 
 log = logger(snakemake)
@@ -25,4 +25,6 @@ else:
 log.info("%s: %s = %s +- %s; chi2 %.2f (%d observations), log evidence %.2f; %.1f s", model, out["parameters"],
          np.round(out["mean"], 4).tolist(), np.round(out["sd"], 4).tolist(), out["chi2_fitted"], out["n_fitted"],
          out["log_evidence"], time.perf_counter() - start)
+out["leakage_check"] = leakage_check(problem, out)  # after the fit: a property of the fitted model
+log.info("Q_b leakage per Q_a DRAG pulse (pair, product): %s", out["leakage_check"])
 write_json(snakemake.output[0], out)

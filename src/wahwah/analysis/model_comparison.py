@@ -101,11 +101,21 @@ def fit_model(problem: Problem, variant: dict | None, settings: dict, warm_z: np
             "log_evidence": log_evidence(target, best, out["covariance"])}
 
 
+def leakage_check(problem: Problem, fit: dict) -> dict[str, float]:
+    """Q_b's leakage per Q_a DRAG pulse at ``fit``'s posterior mean, on the pair and in the product model
+    (:func:`wahwah.experiments.bus.qb_leakage_per_qa_pulse`): how much of it the product-model RB misses."""
+    from wahwah.physics.device import resolve
+
+    raw = with_parameters(problem.raw, dict(zip(fit["parameters"], fit["mean"])))
+    return bus.qb_leakage_per_qa_pulse(problem.setup, resolve(raw, problem.setup.strobe["bias_point"]))
+
+
 def comparison_table(fits: list[dict], predictive: pd.DataFrame) -> pd.DataFrame:
     """``results/tables/model_comparison.csv``: one row per model (supplement, calibrated, each variant).
 
     Columns: model, switch, parameter means and sds, training chi2 and n_obs, the number of parameters,
-    the Laplace log-evidence and BIC, each group's chi2, then each :data:`QUANTITIES` value at the posterior
+    the Laplace log-evidence and BIC, each group's chi2, Q_b's leakage per Q_a DRAG pulse on the pair and in
+    the product model (:func:`leakage_check`), then each :data:`QUANTITIES` value at the posterior
     mean with the 68 % interval of the draws around it (reduced counts, common sequences), and the paper's
     value and sd.
     """
@@ -121,6 +131,7 @@ def comparison_table(fits: list[dict], predictive: pd.DataFrame) -> pd.DataFrame
             row[f"mean_{name}"], row[f"sd_{name}"] = m, s
         for g in GROUPS:
             row[f"chi2_{g}"] = f["chi2_by_group"].get(g, float("nan"))
+        row.update(f.get("leakage_check", {}))
         d = predictive[predictive.variant == f["variant"]]
         by = {(m, q): v for m, q, v in d[["member", "quantity", "value"]].itertuples(index=False)}
         draws = sorted(set(d.member) - {"posterior_mean"})

@@ -26,7 +26,7 @@ from wahwah.control.landscape import INITIAL_STATES, evaluate
 from wahwah.experiments import observables as obs
 from wahwah.physics.device import Device, resolve
 from wahwah.physics.extensions import coupled_pair, pair_propagator
-from wahwah.physics.propagate import embed
+from wahwah.physics.propagate import embed, pulse_propagator
 from wahwah.physics.pulses import THETAS
 
 
@@ -155,6 +155,26 @@ def leakage_observables(setup, raw: dict, device: Device, ends: dict) -> dict:
             panel = obs._panel(setup, other, tg, theta)
             out[f"bias{bias}_wahwah_{_tag(theta)}_max_P2b"] = _max_p2b(panel, other, levels, row["Am"],
                                                                        row["fm_MHz"], row["beta_ns"])
+    return out
+
+
+def qb_leakage_per_qa_pulse(setup, device: Device) -> dict[str, float]:
+    """Q_b's 1 -> 2 probability per Q_a DRAG pulse (Fig. 2's: Table S3's beta, A_theta calibrated), Q_a in I/2
+    (an RB average: linear in Q_a's state), on the pair with the device's J (``..._pair``) and in the product
+    model (``..._product``, Q_a's state irrelevant). Not an observation: a check of what the product-model RB
+    leaves out."""
+    s, levels = setup.strobe, setup.numerics["levels"]
+    tg = float(s["tg_ns"])
+    out = {}
+    for theta in THETAS:
+        panel = obs._panel(setup, device, tg, theta)
+        beta = obs._row(setup, device.bias_point, tg, "qa", "drag", theta)["beta_ns"]
+        _, amp = obs._fixed_beta(panel, 0.0, 0.0, beta)
+        _, u = _pulse(panel, device, "qa", levels, 0.0, 0.0, beta, amp)
+        amp4 = u.reshape(levels, levels, levels, levels)  # [a out, b out, a in, b in]
+        out[f"qb_leak_per_qa_drag_{_tag(theta)}_pair"] = float(np.mean(np.sum(np.abs(amp4[:, 2, :2, 1]) ** 2, axis=0)))
+        ub = pulse_propagator(panel.op_b, panel.shape(0.0, 0.0, beta), amp, panel.dt_ns)
+        out[f"qb_leak_per_qa_drag_{_tag(theta)}_product"] = float(abs(ub[2, 1]) ** 2)
     return out
 
 
