@@ -31,7 +31,8 @@ def calibrated(tmp_path_factory):
     data.with_suffix(".yaml").write_text((EXAMPLE / "user_chip.yaml").read_text())
     settings = tmp / "reduced.yaml"
     settings.write_text(yaml.safe_dump({"inference": {"fit": {"sobol_points": 16, "starts": 1, "max_nfev": 15,
-                                                              "importance_draws": 8}, "predictive": {"draws": 3}}}))
+                                                              "importance_draws": 8}, "predictive": {"draws": 3},
+                                                "profile": {"points": 3, "max_nfev": 2}}}))
     out = tmp / "out"
     assert main(["calibrate", TRUTH["device"], str(data), "--parameters", *PARAMETERS, "--out", str(out),
                  "--config", str(settings)]) == 0
@@ -49,6 +50,10 @@ def test_calibrate_recovers_the_couplings_that_made_the_measurements(calibrated,
     # lambda2_b (the omega_01^a drive on Q_b's 1-2 transition, 30 MHz from the carrier) is pinned hardest
     assert post["posterior_sd"][1] < 0.1 * post["prior_width"][1]
     assert post["chi2_observations"] < 2 * post["n_observations"]
+    for name in ("inference", "predictions"):  # the stage's two figures, each beside its data
+        assert (calibrated / f"{name}.png").stat().st_size > 0 and (calibrated / f"{name}_figure.csv").is_file()
+    profile = pd.read_csv(calibrated / "profile.csv")
+    assert profile.delta_cost.min() == pytest.approx(0, abs=1e-6) and profile.delta_cost.max() > 1
     device = load_device_file(calibrated / "crowded30_calibrated.yaml")
     assert supplement_values(device, truth) == pytest.approx(dict(zip(post["parameters"], post["posterior_mean"])))
 

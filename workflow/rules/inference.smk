@@ -42,7 +42,7 @@ rule inference_profile:
         readout="results/tables/readout.csv",
         gates=f"results/gates/bias{RUN['stroboscopic']['bias_point']}.csv",
         pulses12="results/readout/pulses12.csv",
-        code=src(*INF_CODE),
+        code=src(*INF_CODE, "analysis/calibrate"),
     output:
         "results/inference/profile.csv",
     params:

@@ -3,11 +3,11 @@
 import json
 import time
 
-import numpy as np
 import pandas as pd
 
 from common import logger
-from wahwah.analysis.inference import chain_from_tables, problem_from_config, profile
+from wahwah.analysis.calibrate import profile_table
+from wahwah.analysis.inference import chain_from_tables, problem_from_config
 from wahwah.config.devicefile import load_device_file
 from wahwah.io import write_table
 from wahwah.physics.device import resolve
@@ -21,16 +21,9 @@ chain = chain_from_tables(resolve(raw, cfg["stroboscopic"]["bias_point"]), pd.re
                           cfg["readout"]["tg_ns"], cfg["numerics"])
 problem = problem_from_config(cfg, raw, chain)
 post = json.loads(open(snakemake.input.posterior).read())
-best = min(post["fits"], key=lambda f: f["cost"])
 s = cfg["inference"]["profile"]
-i = problem.names.index(s["parameter"])
-mean, sd = post["posterior_mean"][i], post["posterior_sd"][i]
 start = time.perf_counter()
-points = profile(problem, np.array(best["z"]), s["parameter"], s["span"], s["points"], s["max_nfev"], sd, log=log.info)
+table = profile_table(problem, post, s, log=log.info)
 log.info("profile done in %.1f s", time.perf_counter() - start)
-rows = [{"parameter": s["parameter"], "value": pt["value"], "cost": pt["cost"],
-         "delta_cost": pt["cost"] - best["cost"], "laplace_delta_cost": 0.5 * ((pt["value"] - mean) / sd) ** 2,
-         **{f"profiled_{n}": problem.centre[j] + problem.width[j] * pt["z"][j] for j, n in enumerate(problem.names)
-            if j != i}}
-        for pt in points]
-write_table(snakemake.output[0], pd.DataFrame(rows), {"profile": s, "best_cost": best["cost"]})
+best = min(post["fits"], key=lambda f: f["cost"])
+write_table(snakemake.output[0], table, {"profile": s, "best_cost": best["cost"]})

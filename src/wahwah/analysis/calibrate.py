@@ -19,7 +19,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from wahwah.analysis.inference import MeasurementChain, Problem, fit, observable_spread, problem_from_config, summary
+from wahwah.analysis.inference import (MeasurementChain, Problem, fit, observable_spread, problem_from_config, profile,
+                                      summary)
 from wahwah.config.configtools import ConfigError
 from wahwah.config.measurements import Measurements
 from wahwah.control.landscape import make_panel
@@ -170,3 +171,18 @@ def design_interval(raws: list[dict], bias_point: int, tg_ns: float, theta: str,
     return {name: {key: {"median": float(np.median(v)), "low": float(np.percentile(v, 16)),
                          "high": float(np.percentile(v, 84)), "values": v} for key, v in per.items()}
             for name, per in values.items()}
+
+
+def profile_table(problem: Problem, post: dict, settings: dict, log=print) -> pd.DataFrame:
+    """The likelihood profile along ``settings['parameter']`` (config ``inference.profile``) from the best fit of
+    ``post``: value, cost, delta cost, the Laplace parabola and the other parameters re-fitted at each value."""
+    best = min(post["fits"], key=lambda f: f["cost"])
+    i = problem.names.index(settings["parameter"])
+    mean, sd = post["posterior_mean"][i], post["posterior_sd"][i]
+    points = profile(problem, np.array(best["z"]), settings["parameter"], settings["span"], settings["points"],
+                     settings["max_nfev"], sd, log=log)
+    return pd.DataFrame([{"parameter": settings["parameter"], "value": pt["value"], "cost": pt["cost"],
+                          "delta_cost": pt["cost"] - best["cost"], "laplace_delta_cost": 0.5 * ((pt["value"] - mean) / sd) ** 2,
+                          **{f"profiled_{n}": problem.centre[j] + problem.width[j] * pt["z"][j]
+                             for j, n in enumerate(problem.names) if j != i}}
+                         for pt in points])

@@ -6,6 +6,8 @@ Parses and formats only: the problem is :func:`wahwah.analysis.calibrate.problem
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -13,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from wahwah.analysis.calibrate import (calibrated_device_text, fit_posterior, measurement_config, posterior_table,
-                                       predicted, problem_from_measurements, samples_table)
+                                       predicted, problem_from_measurements, profile_table, samples_table)
 from wahwah.cli.common import add_config, add_device, minimal_config, read_merged, refuse
 from wahwah.config.configtools import ConfigError, file_setting, validate
 from wahwah.config.devicefile import load_device_file
@@ -108,14 +110,14 @@ def run(args) -> int:
         return refuse(exc, "calibration input")
     out = Path(args.out or Path("results") / "calibrate" / Path(args.device).stem)
     fits = cfg["inference"]["fit"]
-    print(f"[1/4] {raw['name']}: {len(problem.observations)} measurements to fit from {len(args.measurements)} "
+    print(f"[1/5] {raw['name']}: {len(problem.observations)} measurements to fit from {len(args.measurements)} "
           f"file(s), {len(m.held_out())} held out; {len(problem.names)} parameters "
           f"({', '.join(problem.names)}); strobe bias point {cfg['stroboscopic']['bias_point']}, "
           f"t_g = {cfg['stroboscopic']['tg_ns']:g} ns", flush=True)
-    print(f"[2/4] fit: {fits['sobol_points']} Sobol points within +-{fits['box']:g} prior widths, {fits['starts']} "
+    print(f"[2/5] fit: {fits['sobol_points']} Sobol points within +-{fits['box']:g} prior widths, {fits['starts']} "
           f"local fits, {fits['importance_draws']} importance draws, {args.threads} process(es)", flush=True)
     result, post = fit_posterior(problem, cfg["inference"], args.threads, log=lambda s: print("      " + s, flush=True))
-    print(f"[3/4] predictions of {len(m.held_out())} held-out measurement(s)", flush=True)
+    print(f"[3/5] predictions of {len(m.held_out())} held-out measurement(s)", flush=True)
     held = predicted(problem, post, [r["name"] for r in m.held_out() if r["kind"] not in ("rb",)])
     table = predictions_frame(post, m, held)
     print(f"posterior ({time.perf_counter() - start:.0f} s; chi2 {post['chi2_observations']:.2f} for "
@@ -142,8 +144,19 @@ def run(args) -> int:
     with atomic_path(device_file) as tmp:
         tmp.write_text(calibrated_device_text(raw, post, str(out / "inference.csv"),
                                               f"Written by wahwah calibrate from {', '.join(args.measurements)}."))
-    print(f"[4/4] wrote {out}/: posterior.json, inference.csv, samples.csv, predictions.csv, {device_file.name} "
-          f"({time.perf_counter() - start:.0f} s)")
+    written = ["posterior.json", "inference.csv", "samples.csv", "predictions.csv", device_file.name]
+    if args.figures:
+        prof = {**cfg["inference"]["profile"]}
+        if prof["parameter"] not in problem.names:
+            prof["parameter"] = problem.names[0]
+        print(f"[4/5] likelihood profile along {prof['parameter']} ({prof['points']} points and the posterior "
+              f"mean +- 1, 2 sd, the others re-fitted)", flush=True)
+        write_table(out / "profile.csv", profile_table(problem, post, prof, log=lambda s: print("      " + s,
+                                                                                                flush=True)), meta)
+        print("[5/5] figures inference, predictions", flush=True)
+        subprocess.run([sys.executable, "-m", "wahwah.figures.calibrate", str(out)], check=True, capture_output=True)
+        written += ["profile.csv", "inference.{pdf,png}", "predictions.{pdf,png}", "*_figure.csv"]
+    print(f"wrote {out}/: {', '.join(written)} ({time.perf_counter() - start:.0f} s)")
     return 0
 
 
@@ -155,8 +168,8 @@ def add_parser(sub) -> None:
                     "measurement files (docs/modelling/measurements.md) with the inference stage's fit (global "
                     "Sobol stage, local least squares, Laplace posterior checked by importance sampling); "
                     "populations are taken as SPAM-corrected. Prints the posterior and the worst pulls, predicts "
-                    "the held-out rows, and writes posterior.json, inference.csv, samples.csv, predictions.csv and "
-                    "the calibrated device file to --out. Fit settings: inference.fit of --config (default: the "
+                    "the held-out rows, and writes posterior.json, inference.csv, samples.csv, predictions.csv, "
+                    "the calibrated device file, profile.csv and the figures inference and predictions to --out. Fit settings: inference.fit of --config (default: the "
                     "schema's = config/config.yaml's). Nothing is written when an input is bad.")
     add_device(p, "the chip's device file (config/devices/*.yaml): the prior centres")
     p.add_argument("measurements", nargs="+", metavar="MEASUREMENTS.csv",
@@ -167,6 +180,8 @@ def add_parser(sub) -> None:
                    help="keep the rows of KIND out of the fit and predict them (repeatable; rb is always held out)")
     p.add_argument("--out", metavar="DIR", help="output folder (default: results/calibrate/<device file stem>)")
     p.add_argument("--threads", type=int, default=2, metavar="N", help="processes of the fit (default: %(default)s)")
+    p.add_argument("--no-figures", dest="figures", action="store_false",
+                   help="skip the likelihood profile (inference.profile) and the figures inference and predictions")
     p.add_argument("--worst", type=int, default=5, metavar="N", help="worst pulls to print (default: %(default)s)")
     add_config(p, "whose inference.fit, numerics, landscape, stroboscopic and pulses to use")
     p.set_defaults(func=run)
