@@ -107,3 +107,11 @@ def test_design_on_the_posterior_quotes_intervals_and_marks_the_threshold(calibr
     assert main(args[:1] + [TRUTH["device"]] + args[2:]) == 1
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and "--posterior" in err and "posterior mean" in err
+
+
+def test_help(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["calibrate", "--help"])
+    assert exc.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: wahwah calibrate") and "--hold-out" in out and "--parameters" in out
