@@ -111,9 +111,11 @@ figures:
       Why the measured maps of Fig. S3 (a, c) differ from the simulated ones (b, d), at bias point 1,
       t_g = 16 ns: the measurement optimised β only at the two ends of the f_m range, interpolated it
       linearly in ω_m at fixed A_m, and used {proc_phases} phases; the simulated maps calibrate β at
-      every point and use {ls_phases} phases. Rows: π and π/2 pulses; columns: the simulated map, the
-      same map by the measurement's procedure, log10 of their ratio, and the procedure's β minus the
-      calibrated one (the cause). Circles: Table S3's manual optima.
+      every point and use {ls_phases} phases. Rows: π pulses (a)-(d) and π/2 pulses (e)-(h); columns: the
+      simulated map, the same map by the measurement's procedure, log10 of their ratio, and the
+      procedure's β minus the calibrated one (the cause). Circles: Table S3's manual optima; grey: no
+      valid pulse (no positive in-phase area, θ missed by more than 10 %, or the gate error above the
+      landscape's cap).
 
   figS4:
     label: Fig. S4

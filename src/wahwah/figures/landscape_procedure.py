@@ -13,8 +13,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm, TwoSlopeNorm
+from matplotlib.patches import Patch
 
 from wahwah.figures.landscape import THETA_LABELS
+from wahwah.figures.style import panel_letter
 
 COLUMNS = ["bias_point", "tg_ns", "theta", "map", "beta", "n_phases", "Am", "fm_MHz", "max_P2b", "beta_ns",
            "A_theta_MHz", "gate_error", "valid"]
@@ -122,8 +124,8 @@ def plot_procedure(data: pd.DataFrame, table: list[dict] = (), vmin: float = 1e-
     keys = data.iloc[0]
     n_sim = int(data[data["map"] == "simulated"].n_phases.iloc[0])
     n_proc = int(data[data["map"] == "measured_procedure"].n_phases.iloc[0])
-    titles = [rf"simulated: $\beta$ calibrated everywhere, {n_sim} $\phi$",
-              rf"procedure: $\beta$ linear in $\omega_m$, {n_proc} $\phi$",
+    titles = ["simulated:\n" + rf"$\beta$ calibrated everywhere, {n_sim} $\phi$",
+              "procedure:\n" + rf"$\beta$ linear in $\omega_m$, {n_proc} $\phi$",
               r"$\log_{10}$(procedure / simulated)",
               r"$\beta_\mathrm{procedure} - \beta_\mathrm{calibrated}$"]
     for ax, title in zip(axes[0], titles):
@@ -157,7 +159,11 @@ def plot_procedure(data: pd.DataFrame, table: list[dict] = (), vmin: float = 1e-
         ax.set_xlabel(r"$A_m$")
     fig.suptitle(f"Fig. S3 by the measured maps' procedure: bias point {keys.bias_point}, "
                  f"$t_g$ = {keys.tg_ns:g} ns", fontsize=9)
+    for k, ax in enumerate(axes.ravel()):
+        panel_letter(ax, "abcdefgh"[k])
     fig.legend(handles=[plt.Line2D([], [], ls="none", marker="o", mfc="none", mec="0.2", mew=1.3, ms=8,
-                                   label="Table S3's manual optimum")],
-               loc="outside lower center", frameon=False, fontsize=7)
+                                   label="Table S3's manual optimum"),
+                        Patch(color="0.75", label=r"grey: no valid pulse (no positive area, $\theta$ missed by > 10 %,"
+                                                  " or gate error above the landscape's cap)")],
+               loc="outside lower center", frameon=False, fontsize=7, ncol=2)
     return fig
