@@ -115,3 +115,12 @@ def test_help(capsys):
     assert exc.value.code == 0
     out = capsys.readouterr().out
     assert out.startswith("usage: wahwah calibrate") and "--hold-out" in out and "--parameters" in out
+
+
+def test_the_committed_example_is_what_its_seeded_generator_writes(tmp_path, monkeypatch):
+    import runpy
+
+    monkeypatch.chdir(ROOT)
+    runpy.run_path(str(EXAMPLE / "make_user_chip.py"))["main"](tmp_path)
+    for name in ("user_chip.csv", "user_chip.yaml", "user_chip_truth.yaml"):
+        assert (tmp_path / name).read_text() == (EXAMPLE / name).read_text(), name

@@ -50,7 +50,8 @@ ROWS = [
 ]
 
 
-def main() -> None:
+def main(out: Path = HERE) -> None:
+    """Write user_chip.csv, its sidecar and user_chip_truth.yaml into ``out``."""
     raw = load_device_file(DEVICE)
     design = supplement_values(raw, PERTURBATION)
     truth = {n: round(design[n] * (1 + d), 6) for n, d in PERTURBATION.items()}
@@ -65,7 +66,7 @@ def main() -> None:
     values = measured_values(simulate(setup, chip, procedure_ends(setup, resolve(chip, 1)), (16.0,)), ideal_chain())
     rng = np.random.default_rng(SEED)
     played = {(r["target"], r["envelope"], r["theta"]): r for r in table}
-    out = []
+    rows = []
     for (kind, target, transmon, env, theta, quantity), name in ROWS:
         sigma = SIGMA["phase" if kind == "phase" else "beta" if kind == "beta" else "population"]
         row = dict(zip(COLUMNS, [kind, target, transmon, env, theta, 1, 16, quantity] + [""] * 8))
@@ -79,19 +80,19 @@ def main() -> None:
             row.update(n_pulses=STROBE["n_pulses"], phase_step_deg=STROBE["phase_step_deg"][theta])
         row.update(value=f"{values[name] + sigma * rng.standard_normal():.5g}", uncertainty=sigma,
                    source=f"simulated: {name} of the user chip + N(0, {sigma:g}) noise, seed {SEED}")
-        out.append(row)
-    with open(HERE / "user_chip.csv", "w", newline="") as fh:
+        rows.append(row)
+    with open(out / "user_chip.csv", "w", newline="") as fh:
         fh.write("# The example user chip (config/measurements/examples/make_user_chip.py; truth: user_chip_truth.yaml)\n")
         writer = csv.DictWriter(fh, COLUMNS, lineterminator="\n")
         writer.writeheader()
-        writer.writerows(out)
-    (HERE / "user_chip.yaml").write_text(
+        writer.writerows(rows)
+    (out / "user_chip.yaml").write_text(
         "# Sidecar of user_chip.csv (docs/modelling/measurements.md)\n" + yaml.safe_dump(
             {"description": "Synthetic user chip: crowded30 with the omega_01^a drive's couplings perturbed by "
                             + ", ".join(f"{n} {d:+.0%}" for n, d in PERTURBATION.items())
                             + f"; SPAM-corrected populations with Gaussian noise, seed {SEED}",
              "populations": "corrected", "device": DEVICE}, sort_keys=False))
-    (HERE / "user_chip_truth.yaml").write_text(
+    (out / "user_chip_truth.yaml").write_text(
         "# The couplings that made user_chip.csv (make_user_chip.py): crowded30's design values changed by\n"
         "# the perturbation (relative); `wahwah calibrate` should recover them within its intervals.\n"
         + yaml.safe_dump({"device": DEVICE, "seed": SEED, "design": design, "perturbation": PERTURBATION,
