@@ -214,7 +214,9 @@ figures:
       threshold ({qsl_thresholds}; line styles), against δ/2π from {qsl_delta_min} to {qsl_delta_max} MHz
       (Q_b's f01 swept from bias point {sm_bias}), for DRAG (red), optimised Wah-Wah (blue) and the
       optimal sine-series pulse played through the AWG's zero-order hold with a peak Ω/2π ≤ {qsl_bound} MHz
-      (green); dotted: 2π/δ; triangles: none meets up to {qsl_tg_max} ns. Optional (beyond.enabled).
+      (green); dotted: 2π/δ; triangles above the grid: none meets up to {qsl_tg_max} ns (one row per
+      family, each threshold shifted sideways so that no mark hides another). (a) π, (b) π/2 pulses.
+      Optional (beyond.enabled).
 
   chip_map:
     shows: a chip's frequency plan, its collisions, leakage per drive and spectator for each pulse family
