@@ -83,6 +83,11 @@ def test_bad_input_writes_nothing(tmp_path, capsys):
     assert main(["calibrate", TRUTH["device"], str(EXAMPLE / "user_chip.csv"), "--parameters", "lambda9:0.1",
                  "--out", str(out)]) == 1
     assert "--parameters" in capsys.readouterr().err and not out.exists()
+    # the paper's file gives no DRAG pi/2 strobe row: the model cannot play that train without Table S3's row
+    paper = str(ROOT / "config" / "measurements" / "vesterinen2014.csv")
+    assert main(["calibrate", str(ROOT / "config/devices/vesterinen2014.yaml"), paper, "--parameters", "lambda2_b:0.3",
+                 "--out", str(out)]) == 1
+    assert "qa drag pi/2 pulse" in capsys.readouterr().err and not out.exists()
 
 
 def test_design_on_the_posterior_quotes_intervals_and_marks_the_threshold(calibrated, tmp_path, capsys, monkeypatch):

@@ -105,12 +105,20 @@ def measurement_config(run: dict, m: Measurements, parameters: list[dict]) -> di
 def problem_from_measurements(cfg: dict, raw: dict, centres: dict | None = None) -> Problem:
     """The inference problem of :func:`measurement_config`'s ``cfg`` on device ``raw``, ideal readout chain;
     ``centres`` {name: value} replaces the device file's prior centre. ConfigError if a pulse the model plays
-    is in neither the files nor the config's pulse table."""
-    try:
-        problem = problem_from_config(cfg, raw, ideal_chain())
-    except KeyError as exc:
-        raise ConfigError(f"measurement files: the model of the strobe experiments needs {exc.args[0]}; allowed: "
-                          "give that pulse as played (a strobe or phase row) or in --config's pulses.table") from None
+    (Q_a's DRAG and Wah-Wah, Q_b's DRAG, pi and pi/2, at the strobe bias point and t_g) is in neither the
+    files nor the config's pulse table."""
+    s = cfg["stroboscopic"]
+    table = {(r["bias_point"], float(r["tg_ns"]), r["target"], r["envelope"], r["theta"]): r
+             for r in cfg["pulses"]["table"]}
+    for target, envelope in (("qa", "drag"), ("qa", "wahwah"), ("qb", "drag")):  # what observables.simulate plays
+        for theta in ("pi", "pi/2"):
+            row = table.get((s["bias_point"], float(s["tg_ns"]), target, envelope, theta), {})
+            if "beta_ns" not in row:
+                raise ConfigError(f"measurement files: the strobe experiments' model plays the {target} {envelope} "
+                                  f"{theta} pulse at bias point {s['bias_point']}, t_g = {s['tg_ns']:g} ns, which no "
+                                  "strobe or phase row gives; allowed: such a row, or the pulse in a --config file's "
+                                  "pulses.table (e.g. --config config/config.yaml for the paper's Table S3)")
+    problem = problem_from_config(cfg, raw, ideal_chain())
     if centres:
         problem = dataclasses.replace(problem, centre=np.array([centres.get(n, c) for n, c in
                                                                 zip(problem.names, problem.centre)]))

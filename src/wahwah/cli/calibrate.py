@@ -114,6 +114,10 @@ def run(args) -> int:
           f"file(s), {len(m.held_out())} held out; {len(problem.names)} parameters "
           f"({', '.join(problem.names)}); strobe bias point {cfg['stroboscopic']['bias_point']}, "
           f"t_g = {cfg['stroboscopic']['tg_ns']:g} ns", flush=True)
+    measured = [f for f, side in m.sidecars.items() if side["populations"] == "measured"]
+    if measured:
+        print(f"      note: {', '.join(measured)} say populations: measured; calibrate takes them as SPAM-corrected "
+              "(the workflow's inference stage applies the simulated readout chain)", flush=True)
     print(f"[2/5] fit: {fits['sobol_points']} Sobol points within +-{fits['box']:g} prior widths, {fits['starts']} "
           f"local fits, {fits['importance_draws']} importance draws, {args.threads} process(es)", flush=True)
     result, post = fit_posterior(problem, cfg["inference"], args.threads, log=lambda s: print("      " + s, flush=True))
