@@ -4,7 +4,6 @@ a linear-Gaussian problem), the comparison table, the held-out firewall and bad 
 import dataclasses
 import inspect
 import re
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
