@@ -65,10 +65,16 @@ def closed_form(problem: Linear) -> tuple[np.ndarray, np.ndarray]:
     return problem.centre + problem.width * mz, np.linalg.inv(prec) * np.outer(problem.width, problem.width)
 
 
-def test_every_observable_belongs_to_exactly_one_group():
+def test_every_observable_belongs_to_exactly_one_group(monkeypatch):
+    from wahwah.config.runconfig import validate_run_config
+
+    monkeypatch.chdir(ROOT)  # the default run's training observations, as the workflow reads them
+    observations = validate_run_config(yaml.safe_load(open("config/config.yaml")),
+                                       ["config/config.yaml"])[0]["inference"]["observations"]
     groups = {n: loo.group_of(n) for n in OBSERVABLES}
     assert set(groups.values()) == set(loo.GROUPS)  # no group is empty
-    for o in BASE["inference"]["observations"]:
+    assert len(observations) == 17
+    for o in observations:
         assert loo.group_of(o["name"]) in loo.GROUPS
     with pytest.raises(ValueError, match="exactly one"):
         loo.group_of("rb_qb_alt_drag_eps")
