@@ -188,7 +188,8 @@ figures:
       The shortest gate time at which DRAG and optimised Wah-Wah Q_a pulses keep max_φ P2b ≤ {sm_max_p2b}
       and the gate error ≤ {sm_max_err}, against δ/2π = f12(b) − f01(a) from {sm_delta_min} to
       {sm_delta_max} MHz (Q_b's f01 swept, everything else as at bias point {sm_bias}), for π and π/2
-      pulses; t_g from {sm_tg_min} to {sm_tg_max} ns, triangles where none meets. Background: DRAG's
+      pulses ((a), (b)); t_g from {sm_tg_min} to {sm_tg_max} ns, triangles above the grid where none
+      meets (DRAG red, Wah-Wah blue). Background: DRAG's
       max_φ P2b; dotted: the speed limit 2π/δ; stars: the paper's bias points at t_g = {sm_operating} ns.
       Optional (speed_map.enabled), since it costs minutes.
 

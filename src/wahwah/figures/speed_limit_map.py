@@ -13,6 +13,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm
 
+from wahwah.figures.style import panel_letter
+
 THETA_LABELS = {"pi": r"$\pi$", "pi/2": r"$\pi/2$"}
 COLUMNS = ["layer", "theta", "delta_MHz", "envelope", "tg_ns", "max_P2b", "gate_error", "meets", "speed_limit_ns",
            "bias_point"]
@@ -88,8 +90,13 @@ def plot_speed_limit_map(frame: pd.DataFrame, thresholds: dict, vmin: float = 1e
         ax.set_title(f"{THETA_LABELS[theta]} pulses", fontsize=9)
     axes[0][0].set_ylabel(r"$t_g$ (ns)")
     fig.colorbar(image, ax=axes[0].tolist(), label=r"DRAG $\max_\phi P_2^b$ (background)", shrink=0.8, pad=0.02)
+    for ax, letter in zip(axes[0], "abcd"):
+        panel_letter(ax, letter)
     handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=7, frameon=False)
+    for env, style in STYLE.items():
+        handles.append(plt.Line2D([], [], ls="none", marker="^", mfc="none", mec=style["color"], ms=4))
+        labels.append(f"{style['label']}: none meets up to {tg_hi:g} ns")
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     fig.suptitle(rf"shortest $t_g$ with $\max_\phi P_2^b \leq$ {thresholds['max_P2b']:g} and gate error $\leq$ "
                  rf"{thresholds['max_gate_error']:g} (triangles: none up to {tg_hi:g} ns)", fontsize=8)
     return fig
