@@ -36,7 +36,8 @@ def render(out: str | Path) -> list[Path]:
                                      pd.read_csv(out / "profile.csv"))
     figures = {"inference": (inference.plot_posteriors(data), data)}
     data = inference.predictions_frame(as_stage_predictions(pd.read_csv(out / "predictions.csv")))
-    figures["predictions"] = (inference.plot_predictions(data), data)
+    figures["predictions"] = (inference.plot_predictions(data, reference="measured",
+                                                         model_labels={"supplement": "prior centre"}), data)
     for name, (fig, frame) in figures.items():
         save(fig, out / f"{name}.pdf", out / f"{name}.png")
         write_table(out / f"{name}_figure.csv", frame)

@@ -144,36 +144,50 @@ def predictions_frame(predictions: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plot_predictions(data: pd.DataFrame):
+def plot_predictions(data: pd.DataFrame, reference: str = "paper", model_labels: dict | None = None):
     """(a) Pull of every quantity with a paper value, both models, train and held out apart; (b) parity of the
-    held-out RB error rates (log axes, paper error bars and the calibrated model's 68 % interval)."""
+    held-out RB error rates (log axes, paper error bars and the calibrated model's 68 % interval), left out
+    when there are none. ``reference`` names what the values are compared with ("paper"; a chip's
+    calibration: "measured"), ``model_labels`` the two models' legend labels (default ``MODEL_STYLE``'s)."""
+    styles = {m: {**s, "label": (model_labels or {}).get(m, s["label"])} for m, s in MODEL_STYLE.items()}
+    whose = "paper's" if reference == "paper" else f"{reference} value's"
     quoted = data[np.isfinite(data.pull)]
     names = list(dict.fromkeys(quoted.sort_values("role", kind="stable", key=lambda s: s != "train").quantity))
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.0, 0.22 * len(names) + 1.6), gridspec_kw={"width_ratios": [1.4, 1]})
+    eps = data[(data.role == "held_out") & data.quantity.str.contains("eps") & (data.paper_value > 0)]
+    height = 0.22 * len(names) + 1.6
+    if len(eps):
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.0, height), gridspec_kw={"width_ratios": [1.4, 1]})
+    else:
+        fig, ax = plt.subplots(figsize=(8.5, height))
     y = {n: i for i, n in enumerate(names)}
-    for model, style in MODEL_STYLE.items():
+    for model, style in styles.items():
         d = quoted[quoted.model == model]
         yy = np.array([y[n] for n in d.quantity]) + (0.15 if model == "calibrated" else -0.15)
         ax.plot(np.clip(d.pull, -12, 12), yy, ls="none", ms=4, **style)
         if model == "calibrated":  # the 68 % interval (it need not straddle the point: see docs/modelling/inference.md)
             ax.hlines(yy, np.clip(d.pull_low, -12, 12), np.clip(d.pull_high, -12, 12), color=style["color"], lw=1)
-    ax.axvspan(-1, 1, color="#2ca02c", alpha=0.12, label="within the paper's 1 sd")
+    ax.axvspan(-1, 1, color="#2ca02c", alpha=0.12, label=f"within the {whose} 1 sd")
     train_end = sum(quoted[quoted.model == "calibrated"].role == "train") - 0.5
-    ax.axhline(train_end, color="k", lw=0.6)
-    # the y axis is inverted: "bottom" puts a label above the line, "top" below it
-    ax.text(12.3, train_end - 0.15, ROLE_LABEL["train"], ha="right", va="bottom", fontsize=7)
-    ax.text(12.3, train_end + 0.15, ROLE_LABEL["held_out"], ha="right", va="top", fontsize=7)
+    if train_end < len(names) - 1:  # some rows are held out
+        ax.axhline(train_end, color="k", lw=0.6)
+        # the y axis is inverted: "bottom" puts a label above the line, "top" below it
+        ax.text(12.3, train_end - 0.15, ROLE_LABEL["train"], ha="right", va="bottom", fontsize=7)
+        ax.text(12.3, train_end + 0.15, ROLE_LABEL["held_out"], ha="right", va="top", fontsize=7)
     ax.set_yticks(range(len(names)), [quantity_label(n) for n in names], fontsize=7)
     ax.invert_yaxis()
     ax.set_xlim(-12.5, 12.5)
-    ax.set_xlabel(r"pull: (model $-$ paper) / paper's uncertainty (clipped at $\pm$12)")
+    ax.set_xlabel(rf"pull: (model $-$ {reference}) / {whose} uncertainty (clipped at $\pm$12)")
     interval = plt.Line2D([], [], color=MODEL_STYLE["calibrated"]["color"], lw=1,
                           label="68 % interval (calibrated)")
-    # upper left: the train rows' pulls are within a few sd, so that corner is empty
-    ax.legend(handles=[*ax.get_legend_handles_labels()[0], interval], frameon=False, fontsize=7, loc="upper left")
+    # two panels, the paper's data: upper left, where the train rows' pulls (within a few sd) leave room;
+    # one panel (a chip's calibration, any pulls): outside, to the right
+    place = {"loc": "upper left"} if len(eps) else {"loc": "upper left", "bbox_to_anchor": (1.02, 1.0)}
+    ax.legend(handles=[*ax.get_legend_handles_labels()[0], interval], frameon=False, fontsize=7, **place)
     panel_letter(ax, "a")
-    eps = data[(data.role == "held_out") & data.quantity.str.contains("eps") & (data.paper_value > 0)]
-    for model, style in MODEL_STYLE.items():
+    if not len(eps):
+        fig.tight_layout()
+        return fig
+    for model, style in styles.items():
         d = eps[eps.model == model]
         bx.errorbar(d.paper_value, d.value, xerr=d.paper_uncertainty, ls="none", ms=4, capsize=2, **style)
         if model == "calibrated":
