@@ -42,7 +42,7 @@ DOCS_PAGES = {  # figure or table name (exact, else its longest listed prefix) -
     "speed_limits": "modelling/speed_limit_map", "robustness": "modelling/robustness",
     "optimal_pulses": "modelling/optimal", "chip": "modelling/chip", "simultaneous_rb": "modelling/chip",
     "alt_drag_anatomy": "modelling/alt_drag_anatomy", "qpt_distribution": "modelling/qpt_distribution",
-    "inference_loo": "modelling/inference_loo",
+    "inference_loo": "modelling/inference_loo", "model_comparison": "modelling/model_comparison",
 }
 DOCS_FALLBACK = "modelling/index"  # a figure or table without an entry
 
