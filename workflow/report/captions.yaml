@@ -329,7 +329,8 @@ figures:
       during the transient excursion into the second level), and Q_b frequency noise, which moves delta and so
       the Stark phase, makes most of the Wah-Wah gap. Under DRAG the loss is leakage; exact virtual Zs change
       it little (Fig. S5). The budget is the exact process averaged over the sequences, so it has no
-      sampling interval to draw; leakage below 10⁻¹² (none) is drawn as an empty bar.
+      sampling interval to draw. Panels (a)-(c) the shortfall, (d)-(f) the leakage as dots (a bar on a
+      log axis has no meaningful base); leakage below 10⁻¹² (none) would be an open triangle at 10⁻¹².
 
   inference:
     shows: priors, posteriors and the likelihood profile of the fitted couplings

@@ -137,6 +137,9 @@ def plot_budget(budget: pd.DataFrame):
     y = np.arange(len(variants))
     width = 0.8 / len(times)
     shades = plt.cm.viridis(np.linspace(0.15, 0.85, len(times)))
+    leaks = at.P_leak_per_qa_pulse.fillna(0).to_numpy()
+    any_none = bool((leaks < LEAK_FLOOR).any())
+    leak_lo = LEAK_FLOOR / 3 if any_none else leaks.min() / 10
     for j, (scenario, params) in enumerate(cases):
         grp = at[(at.scenario == scenario) & (at.parameters == params)]
         for k, t in enumerate(times):
@@ -144,19 +147,31 @@ def plot_budget(budget: pd.DataFrame):
             off = (k - (len(times) - 1) / 2) * width
             axes[0, j].barh(y + off, 100 * sel.shortfall, height=width, color=shades[k],
                             label=f"$t_i$ = {t:g} $\\mu$s")
-            axes[1, j].barh(y + off, sel.P_leak_per_qa_pulse.clip(lower=LEAK_FLOOR), height=width, color=shades[k])
+            leak = sel.P_leak_per_qa_pulse
+            none = leak.fillna(0) < LEAK_FLOOR  # a dot plot: a bar on a log axis has no meaningful base
+            axes[1, j].plot(leak.where(~none), y + off, ls="none", marker="o", ms=3.5, color=shades[k])
+            axes[1, j].plot(np.full(int(none.sum()), LEAK_FLOOR), (y + off)[none.to_numpy()], ls="none", marker="<",
+                            ms=4, mfc="none", color=shades[k])
         axes[0, j].axvline(0, color="0.3", lw=0.6)
         axes[0, j].set_title(_style(scenario, params)[0], fontsize=8)
         axes[0, j].set_xlabel(r"$F_\mathrm{gate}$ shortfall to true idling (%)", fontsize=7)
         axes[1, j].set_xscale("log")
-        axes[1, j].set_xlim(LEAK_FLOOR, 3 * max(at.P_leak_per_qa_pulse.max(), 10 * LEAK_FLOOR))
+        axes[1, j].set_xlim(leak_lo, 3 * max(at.P_leak_per_qa_pulse.max(), 10 * LEAK_FLOOR))
+        axes[1, j].grid(axis="y", color="0.92", lw=0.5)
         axes[1, j].xaxis.set_major_locator(plt.matplotlib.ticker.LogLocator(numticks=4))
         axes[1, j].set_xlabel(r"$Q_b$ leakage $P_\mathrm{leak}$ per $Q_a$ pulse", fontsize=7)
     for i in range(2):
         axes[i, 0].set_yticks(y, [VARIANT_LABELS.get(v, v.replace("_", " ")) for v in variants], fontsize=6.5)
     axes[0, 0].invert_yaxis()
+    for k, ax in enumerate(axes.ravel()):
+        panel_letter(ax, "abcdefghij"[k])
+    floor = rf"$10^{{{np.log10(LEAK_FLOOR):.0f}}}$"
+    keys = [plt.Line2D([], [], ls="none", marker="o", ms=3.5, color="0.3", label="dots: leakage per $Q_a$ pulse"),
+            plt.Line2D([], [], ls="none", marker="<", ms=4, mfc="none", color="0.3", label=f"none (below {floor})")
+            ][:2 if any_none else 1]
     axes[0, -1].legend(frameon=False, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.02, 1.0))
-    fig.suptitle(f"$t_g$ = {tg:g} ns, exact process (no readout); leakage below $10^{{{np.log10(LEAK_FLOOR):.0f}}}$ drawn as none",
-                 fontsize=8)
+    axes[1, -1].legend(handles=keys, frameon=False, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    fig.suptitle(f"$t_g$ = {tg:g} ns, exact process (no readout) averaged over the $Q_a$ sequences: no sampling "
+                 "interval", fontsize=8)
     fig.tight_layout()
     return fig
