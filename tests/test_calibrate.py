@@ -83,6 +83,10 @@ def test_bad_input_writes_nothing(tmp_path, capsys):
     assert main(["calibrate", TRUTH["device"], str(EXAMPLE / "user_chip.csv"), "--parameters", "lambda9:0.1",
                  "--out", str(out)]) == 1
     assert "--parameters" in capsys.readouterr().err and not out.exists()
+    # the bus J is the model comparison's: the product model's observables would leave it unconstrained
+    assert main(["calibrate", TRUTH["device"], str(EXAMPLE / "user_chip.csv"), "--parameters", "bus_coupling_MHz:4",
+                 "--out", str(out)]) == 1
+    assert "bus_coupling_MHz:4" in capsys.readouterr().err and not out.exists()
     # the paper's file gives no DRAG pi/2 strobe row: the model cannot play that train without Table S3's row
     paper = str(ROOT / "config" / "measurements" / "vesterinen2014.csv")
     assert main(["calibrate", str(ROOT / "config/devices/vesterinen2014.yaml"), paper, "--parameters", "lambda2_b:0.3",

@@ -21,7 +21,11 @@ from wahwah.config.configtools import ConfigError, file_setting, validate
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.measurements import KINDS, read_measurements
 from wahwah.io import atomic_path, write_json, write_table
-from wahwah.physics.parameters import PARAMETERS
+from wahwah.physics.parameters import EXTENSION_PARAMETERS, PARAMETERS
+
+# what calibrate fits: the couplings of the product model (an extension's parameter, e.g. the bus J, would
+# stay unconstrained by its observables: the model comparison fits those)
+FITTABLE = sorted(set(PARAMETERS) - set(EXTENSION_PARAMETERS))
 
 
 def parse_parameters(texts, default: list[dict]) -> tuple[list[dict], dict]:
@@ -29,14 +33,14 @@ def parse_parameters(texts, default: list[dict]) -> tuple[list[dict], dict]:
     if not texts:
         if not default:
             raise ConfigError("command line (--parameters): none given and the --config files list no "
-                              f"inference.parameters; allowed: NAME:WIDTH[:CENTRE] with NAME in {sorted(PARAMETERS)}")
+                              f"inference.parameters; allowed: NAME:WIDTH[:CENTRE] with NAME in {FITTABLE}")
         return default, {}
     out, centres = [], {}
     for text in texts:
         parts = text.split(":")
-        if parts[0] not in PARAMETERS or len(parts) not in (2, 3):
+        if parts[0] not in FITTABLE or len(parts) not in (2, 3):
             raise ConfigError(f"command line (--parameters): '{text}'; allowed: NAME:WIDTH[:CENTRE] with NAME in "
-                              f"{sorted(PARAMETERS)}")
+                              f"{FITTABLE}")
         try:
             values = [float(v) for v in parts[1:]]
         except ValueError:
@@ -179,7 +183,7 @@ def add_parser(sub) -> None:
     p.add_argument("measurements", nargs="+", metavar="MEASUREMENTS.csv",
                    help="measurement files (CSV with a <stem>.yaml sidecar)")
     p.add_argument("--parameters", nargs="+", metavar="NAME:WIDTH[:CENTRE]",
-                   help=f"parameters to fit, of {sorted(PARAMETERS)} (default: inference.parameters of --config)")
+                   help=f"parameters to fit, of {FITTABLE} (default: inference.parameters of --config)")
     p.add_argument("--hold-out", action="append", default=[], metavar="KIND", choices=sorted(KINDS),
                    help="keep the rows of KIND out of the fit and predict them (repeatable; rb is always held out)")
     p.add_argument("--out", metavar="DIR", help="output folder (default: results/calibrate/<device file stem>)")
