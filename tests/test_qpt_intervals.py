@@ -7,6 +7,7 @@ without shot noise; the intervals come from ``analysis.qpt.tomography``'s resamp
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from wahwah.analysis.qpt import bootstrap_intervals, f1_f2, tomography
@@ -97,3 +98,27 @@ def test_bootstrap_intervals_are_the_percentiles():
     assert (out["F1_ci_low"], out["F1_ci_high"]) == pytest.approx(tuple(np.quantile(f1, [0.025, 0.975])))
     assert out["F_gate_ci_low"] == pytest.approx(np.quantile((f1 + f2 + 1) / 3, 0.025))
     assert out["F2_ci_high"] == pytest.approx(1.96 * 0.1 / np.sqrt(2), rel=0.1)  # (R43 + R54)/2 of N(0, 0.1^2)
+
+
+def test_figS5_draws_the_intervals_with_a_legend_key():
+    """plot_fidelities draws each least-squares interval as a bar of its length, and explains bars and markers."""
+    from wahwah.figures.qpt import plot_fidelities
+    from wahwah.figures.style import layout_problems, plt
+
+    rows = []
+    for scenario, params in (("true_idle", "none"), ("drag_rb", "calibrated")):
+        for est in ("lsq", "cptp", "exact"):
+            for k, t in enumerate((0.0, 500.0, 1000.0)):
+                f1, f2 = 1 - 0.05 * k, 1 - 0.4 * k
+                ci = {} if est == "cptp" else {f"{q}_ci_{s}": v + (0.01 * (k + 1) if s == "high" else -0.02 * (k + 1))
+                                              for q, v in (("F1", f1), ("F2", f2)) for s in ("low", "high")}
+                rows.append({"tg_ns": 16.0, "scenario": scenario, "parameters": params, "estimator": est,
+                             "t_idle_ns": t, "F1": f1, "F2": f2, "F1_model": f1, "F2_model": f2, **ci})
+    fig = plot_fidelities(pd.DataFrame(rows), ["F1", "F2"])
+    assert layout_problems(fig) == []
+    spans = sorted({round(float(np.ptp(seg[:, 1])), 9) for coll in fig.axes[0].collections
+                    for seg in coll.get_segments()})
+    assert spans == [0.03, 0.06, 0.09]  # low 0.02 (k+1) below, high 0.01 (k+1) above
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any("bootstrap" in label for label in labels)
+    plt.close(fig)
