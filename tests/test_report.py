@@ -99,6 +99,21 @@ def test_page_marks_rows_and_states_the_rule():
     assert "factor 2" in scorecard_html(frame, ratio_tolerance=2.0)
 
 
+def test_the_unexplained_headline_rows_carry_the_adequacy_studys_explanation():
+    """The alternating-DRAG and Wah-Wah QPT rows of the main t_g say what the adequacy study found; the page shows it."""
+    from wahwah.report.scorecard import with_explanations
+
+    frame = with_explanations(card(("alternating-RB EPS of Qb with Qa DRAG, tg = 16 ns (shortest t_s = 72 ns)",
+                                    0.05, 0.119, "1", "Fig. 3"),
+                                   ("alternating-RB EPS of Qb with Qa DRAG, tg = 20 ns (shortest t_s = 88 ns)",
+                                    None, 0.029, "1", "Fig. S4"),
+                                   ("T2 echo Qb", 1.4, 1.38, "us", "Table S2")))
+    assert [bool(e) for e in frame.explanation] == [True, False, False]
+    assert "model_comparison" in frame.explanation[0]
+    rows = re.findall(r"<tr class='[\w-]+' id='row-\d+'>(.*?)</tr>", scorecard_html(frame))
+    assert "not explained" in rows[0] and "not explained" not in rows[1] + rows[2]
+
+
 def test_the_run_scorecard_renders():
     path = ROOT / "results/tables/scorecard.csv"
     if not path.exists():

@@ -288,6 +288,8 @@ def scorecard_html(frame: pd.DataFrame, title: str = "Reproduction scorecard",
             verdict += f"; {r.note}"
         elif r.status == CONSUMED and ":" in r.note:
             verdict += " — " + r.note.split(":", 1)[1].strip()
+        if _text(r.get("explanation", "")):
+            verdict += f"; {_text(r.explanation)}"
         mark = {AGREES: "✓ ", DISAGREES: "✗ ", MISSING: "! "}.get(r.status, "")
         cells = [f"<td class='idx'>{i + 1}</td>", f"<td class='quantity'>{html.escape(_text(r.quantity))}</td>",
                  f"<td class='num'>{fmt(r.paper_value)}</td>", f"<td class='num'>{fmt(r.simulated_value)}</td>",

@@ -301,6 +301,28 @@ SAMPLING_ROWS = {"minimal standard-RB EPS, Qb DRAG, tg = {tg} ns": "qb_standard"
                  "alternating-RB EPS of Qb with Qa Wah-Wah (optimised), tg = {tg} ns": "qb_alternating_wahwah_optimised"}
 
 
+# Rows the model-adequacy study (target `adequacy`: inference_loo.csv, model_comparison.csv) found unexplained:
+# quantity prefix -> what the study says (docs/modelling/model_comparison.md has the numbers).
+EXPLANATIONS = {
+    "alternating-RB EPS of Qb with Qa DRAG, tg = 16 ns": (
+        "not reproduced, not explained: the paper's value lies outside the sampling range of its own protocol "
+        "repeated (target protocol); no coupling setting (inference_loo) and no tested extension (the bus "
+        "exchange J, model_comparison) predicts it held out without worsening the training fit; "
+        "see docs/modelling/model_comparison.md"),
+    "max |F_gate(Qa Wah-Wah RB, paper) - F_gate(true idle)|, tg = 16 ns": (
+        "not explained: the calibrated model and the bus-J extension leave Qb's F_gate under Table S3's Wah-Wah "
+        "below true idling (model_comparison); see docs/modelling/model_comparison.md"),
+}
+
+
+def with_explanations(rows: pd.DataFrame) -> pd.DataFrame:
+    """``rows`` with an ``explanation`` column: :data:`EXPLANATIONS` where a quantity starts with a key."""
+    out = rows.copy()
+    out["explanation"] = [next((text for key, text in EXPLANATIONS.items() if q.startswith(key)), "")
+                          for q in out.quantity]
+    return out
+
+
 def with_sampling(rows: pd.DataFrame, summary: pd.DataFrame, main_tg: float) -> pd.DataFrame:
     """RB scorecard rows with ``sampling_percentile``: where the paper's value falls in the distribution of the
     paper's estimator over repeats of its protocol (estimator_summary.csv: first Pauli set and shot count, each
