@@ -345,7 +345,7 @@ figures:
   predictions:
     shows: both models against the paper, train and held out apart
     caption: >-
-      (a) Every quantity with a paper value as (model − paper) / the paper's uncertainty, for the
+      Both models against the paper. (a) Every quantity with a paper value as (model − paper) / the paper's uncertainty, for the
       supplement's model (open circles) and the calibrated model (squares, with the 68 % interval from
       {inf_draws} posterior draws); above the line the training data (fitted), below the held-out RB and
       QPT numbers (predicted, never fitted). (b) Held-out RB error per step, model against paper (log
