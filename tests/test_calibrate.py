@@ -34,8 +34,9 @@ def calibrated(tmp_path_factory):
                                                               "importance_draws": 8}, "predictive": {"draws": 3},
                                                 "profile": {"points": 3, "max_nfev": 2}}}))
     out = tmp / "out"
+    # one process: the test runner has threads, and a fork beside them can deadlock
     assert main(["calibrate", TRUTH["device"], str(data), "--parameters", *PARAMETERS, "--out", str(out),
-                 "--config", str(settings)]) == 0
+                 "--config", str(settings), "--threads", "1"]) == 0
     return out
 
 

@@ -39,9 +39,13 @@ def _cost(z):
 def fit_posterior(problem: Problem, inference: dict, threads: int = 1, log=print) -> tuple[dict, dict]:
     """(fit result, JSON-ready posterior with ``spread``) of ``problem``; ``inference``: config ``inference``."""
     global _PROBLEM
-    _PROBLEM = problem
-    with multiprocessing.get_context("fork").Pool(threads) as pool:
-        result = fit(problem, inference["fit"], costs=lambda zs: np.array(pool.map(_cost, list(zs))), log=log)
+    if threads <= 1:  # in this process: no fork (a process with other threads, such as a test runner's, may
+        # hold a lock at the fork that its child then waits on forever)
+        result = fit(problem, inference["fit"], costs=lambda zs: np.array([problem.cost(z) for z in zs]), log=log)
+    else:
+        _PROBLEM = problem
+        with multiprocessing.get_context("fork").Pool(threads) as pool:
+            result = fit(problem, inference["fit"], costs=lambda zs: np.array(pool.map(_cost, list(zs))), log=log)
     post = summary(problem, result)
     post["spread"] = observable_spread(problem, result, inference["predictive"]["draws"] * 2,
                                        inference["fit"]["seed"] + 2)
