@@ -106,3 +106,19 @@ def test_the_sidecar_is_required_and_checked(tmp_path):
     path.with_suffix(".yaml").write_text("description: x\npopulations: raw\n")
     with pytest.raises(ConfigError, match=r"chip.yaml: key 'populations'.*allowed: \['measured', 'corrected'\]"):
         read_measurements([path], DEVICE)
+
+
+def test_the_inference_plays_the_trains_as_measured_whatever_fig2_plays(monkeypatch, tmp_path):
+    """Fig. 2 at another phase step (a user's exploration) is allowed; the inference stage still simulates the
+    paper's trains at the measured 237 and 319 deg (config key inference_stroboscopic), never the figure's."""
+    monkeypatch.chdir(ROOT)
+    base = load_yaml("config/config.yaml")
+    run, _ = validate_run_config(base, ["config/config.yaml"])
+    assert run["inference_stroboscopic"] == run["stroboscopic"]
+    change = yaml.safe_load(yaml.safe_dump(base))
+    change["stroboscopic"]["phase_step_deg"]["pi"] = 200.0
+    run, _ = validate_run_config(change, ["config/config.yaml"])
+    assert run["stroboscopic"]["phase_step_deg"] == {"pi": 200.0, "pi/2": 319.0}
+    assert run["inference_stroboscopic"]["phase_step_deg"] == {"pi": 237.0, "pi/2": 319.0}
+    assert {k: v for k, v in run["inference_stroboscopic"].items() if k != "phase_step_deg"} == \
+        {k: v for k, v in run["stroboscopic"].items() if k != "phase_step_deg"}

@@ -5,7 +5,9 @@
 # inference.loo is issue 20's study (inference_loo.smk), not a setting of these rules: left out of their params
 INF = {k: v for k, v in RUN["inference"].items() if k != "loo"}
 INF_CODE = ("analysis/inference",)
-INF_CFG = {"inference": INF, **{k: RUN[k] for k in ("pulses", "numerics", "stroboscopic", "landscape", "readout")}}
+# the trains as the measurement files played them (inference_stroboscopic; Fig. 2's own phase step may differ)
+INF_CFG = {"inference": INF, **{k: RUN[k] for k in ("pulses", "numerics", "landscape", "readout")},
+           "stroboscopic": RUN["inference_stroboscopic"]}
 INF_CHUNKS = [str(c) for c in range(INF["predictive"]["chunks"])]
 
 

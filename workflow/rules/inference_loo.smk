@@ -11,8 +11,8 @@ if RUN["inference"]["enabled"]:
     except ConfigError as exc:
         raise WorkflowError(f"invalid configuration: {exc}") from None
 LOO_VARIANTS = ["all"] + [f"drop_{g}" for g in LOO["groups"]] + (["discrepancy"] if LOO["discrepancy"]["enabled"] else [])
-LOO_CFG = {"inference": RUN["inference"], **{k: RUN[k] for k in ("pulses", "numerics", "stroboscopic", "landscape",
-                                                                   "readout")}}
+LOO_CFG = {"inference": RUN["inference"], **{k: RUN[k] for k in ("pulses", "numerics", "landscape", "readout")},
+           "stroboscopic": RUN["inference_stroboscopic"]}
 
 
 rule inference_loo_fit:

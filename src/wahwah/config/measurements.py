@@ -306,7 +306,9 @@ def _played(out, path, line, r):
 
 
 def check_against_run(m: Measurements, cfg: dict) -> None:
-    """The workflow plays ``pulses.table`` and ``stroboscopic``: the files' pulses as played must be those."""
+    """The workflow plays ``pulses.table`` and ``stroboscopic``'s bias point, t_g and train length: the files'
+    pulses and trains as played must be those (their phase steps may differ: the inference stage plays the
+    measured ones, ``inference_stroboscopic`` of the run config)."""
     s = cfg["stroboscopic"]
     if m.strobe:
         where = m.strobe["where"]
@@ -314,10 +316,6 @@ def check_against_run(m: Measurements, cfg: dict) -> None:
             if col in m.strobe and float(m.strobe[col]) != float(s[col]):
                 raise ConfigError(f"{where}, column '{col}': {m.strobe[col]:g}, but the run's stroboscopic.{col} is "
                                   f"{s[col]:g}; allowed: {s[col]:g}")
-        for theta, step in m.strobe.get("phase_step_deg", {}).items():
-            if step != float(s["phase_step_deg"][theta]):
-                raise ConfigError(f"{where}, column 'phase_step_deg': {step:g} for {theta}, but the run's "
-                                  f"stroboscopic.phase_step_deg.{theta} is {s['phase_step_deg'][theta]:g}")
     table = {(r["bias_point"], float(r["tg_ns"]), r["target"], r["envelope"], r["theta"]): r
              for r in cfg["pulses"]["table"]}
     for key, (row, where) in m.pulses.items():

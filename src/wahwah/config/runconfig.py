@@ -89,10 +89,15 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
     if land["fm_max_MHz"] <= land["fm_min_MHz"]:
         fail(["landscape", "fm_max_MHz"], f"must exceed fm_min_MHz = {land['fm_min_MHz']}")
     inf = cfg["inference"]
+    strobe = cfg["stroboscopic"]
+    # the trains the inference stage plays: Figs. 2 and S2's, at the phase steps the files were measured with
+    cfg["inference_stroboscopic"] = strobe
     if inf["enabled"] and inf["measurements"]:  # the files' fit rows join inference.observations, in order
-        m = read_measurements(inf["measurements"], device, strobe=cfg["stroboscopic"])
+        m = read_measurements(inf["measurements"], device, strobe=strobe)
         check_against_run(m, cfg)
         inf["observations"] = list(inf["observations"]) + m.observations()
+        measured = m.strobe.get("phase_step_deg", {}) if m.strobe else {}
+        cfg["inference_stroboscopic"] = {**strobe, "phase_step_deg": {**strobe["phase_step_deg"], **measured}}
     return cfg, device
 
 
