@@ -133,6 +133,21 @@ def smoke_build(pytestconfig):
     return shared_build(_smoke_base(pytestconfig))
 
 
+@pytest.fixture(scope="session")
+def run_raw(tmp_path_factory):
+    """The validated default run config at 3 levels (fast) and the paper's device mapping."""
+    import yaml
+
+    from wahwah.config.configtools import deep_merge
+    from wahwah.config.runconfig import validate_run_config
+
+    base = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    cfg = deep_merge({**base, "device": str(DEVICE_FILE)}, {"numerics": {"levels": 3}})
+    path = tmp_path_factory.mktemp("cfg") / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return validate_run_config(cfg, [str(path)])
+
+
 def config_error(tmp_path, base: dict, change: dict, check) -> str:
     """The ConfigError message of the run config ``base`` (config.yaml) with ``change`` (user.yaml) on top:
     validated, then ``check(run, files)``; fails the test if nothing is refused."""

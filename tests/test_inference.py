@@ -10,9 +10,7 @@ import yaml
 from wahwah.analysis.inference import (HELD_OUT_PREFIXES, MeasurementChain, Problem, check_config, check_held_out,
                                        fit, importance_check, measured_values)
 from wahwah.analysis.predictions import HELD_OUT, eps_rows, held_out_models, held_out_values, members, partition
-from wahwah.config.configtools import deep_merge
 from wahwah.config.devicefile import load_device_file
-from wahwah.config.runconfig import validate_run_config
 from wahwah.experiments.observables import (OBSERVABLES, Setup, induced_phase_rad, procedure_ends, simulate,
                                             strobe_observables)
 from wahwah.experiments.virtualz import echo_phases, phase_per_pulse
@@ -27,15 +25,6 @@ from conftest import DEVICE_FILE, ROOT, config_error
 
 BASE = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 BASE["device"] = str(DEVICE_FILE)
-
-
-@pytest.fixture(scope="module")
-def run_raw(tmp_path_factory):
-    """The validated default run config at 3 levels (fast) and the paper's device mapping."""
-    cfg = deep_merge(BASE, {"numerics": {"levels": 3}})
-    path = tmp_path_factory.mktemp("cfg") / "config.yaml"
-    path.write_text(yaml.safe_dump(cfg))
-    return validate_run_config(cfg, [str(path)])
 
 
 @pytest.fixture(scope="module")

@@ -15,8 +15,6 @@ from wahwah.analysis.inference import HELD_OUT_PREFIXES, check_config as check_i
 from wahwah.analysis.inference_loo import QUANTITIES, fit_variant
 from wahwah.analysis.predictions import HELD_OUT
 from wahwah.config.configtools import deep_merge
-from wahwah.config.devicefile import load_device_file
-from wahwah.config.runconfig import validate_run_config
 from wahwah.experiments import bus
 from wahwah.experiments.observables import Setup, procedure_ends, simulate
 from wahwah.physics.device import resolve
@@ -29,13 +27,9 @@ BASE["device"] = str(DEVICE_FILE)
 
 
 @pytest.fixture(scope="module")
-def setup_raw(tmp_path_factory):
-    cfg = deep_merge(BASE, {"numerics": {"levels": 3}})
-    path = tmp_path_factory.mktemp("cfg") / "config.yaml"
-    path.write_text(yaml.safe_dump(cfg))
-    run, _ = validate_run_config(cfg, [str(path)])
+def setup_raw(run_raw):
+    run, raw = run_raw
     setup = Setup(run["pulses"], run["numerics"], run["stroboscopic"], run["landscape"])
-    raw = load_device_file(DEVICE_FILE)
     return setup, raw, procedure_ends(setup, resolve(raw, 1))
 
 
