@@ -46,7 +46,7 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from wahwah.analysis.rb import MODELS, fit_decay
+from wahwah.analysis.rb import MODELS, fit_decays
 from wahwah.experiments.rb import KEY_COLUMNS, PulsePair, buffers, compensation, data_points
 from wahwah.experiments.rb_sequences import (HALF_CHOICES, IDENTITY, PAULI_SETS, PULSE, VIRTUAL_Z, ideal_gate,
                                              n_max_for, phase_of)
@@ -101,21 +101,67 @@ class Choice:
 
 @dataclass(frozen=True)
 class Own:
-    """A slot of the target's own carrier: a sum over its ``choices``."""
+    """A slot of the target's own carrier: a sum over its ``choices``.
+
+    ``sectors``: index arrays (into n) of equal frame order n_i - n_j, on each of which every choice's
+    ``right`` is constant (or None: no fast path). A group sharing a channel S then reads S once for all
+    its choices: S diag(right_c) x = sum_s right_c[s] S[:, s] x[s] (``_applied``)."""
 
     choices: tuple[Choice, ...]
+    sectors: tuple[np.ndarray, ...] | None = None
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
 
 @dataclass(frozen=True)
 class Fixed:
-    """A slot that does not move the ideal state (another carrier's averaged slot, an idle): one channel."""
+    """A slot that does not move the ideal state (another carrier's averaged slot, an idle): one channel.
+
+    ``blocks``: (indices, channel[indices, indices]) per frame-order sector when the channel conserves the
+    order exactly (its other elements all 0: idles, twirled pulses); None: applied dense."""
 
     channel: np.ndarray
+    blocks: tuple[tuple[np.ndarray, np.ndarray], ...] | None = None
+
+
+def blocked(channel: np.ndarray, sectors: tuple[np.ndarray, ...], off: np.ndarray | None = None) -> Fixed:
+    """Fixed(channel) with its order blocks if every element outside them (``off``, (n, n) bool) is exactly 0."""
+    if off is None:
+        label = np.empty(len(channel), dtype=int)
+        for i, idx in enumerate(sectors):
+            label[idx] = i
+        off = label[:, None] != label[None, :]
+    if np.any(channel[off]):
+        return Fixed(channel)
+    return Fixed(channel, tuple((idx, np.ascontiguousarray(channel[np.ix_(idx, idx)])) for idx in sectors))
+
+
+def _product(later: Fixed, earlier: Fixed) -> Fixed:
+    """The fixed slot ``earlier`` then ``later`` (block by block when both have blocks)."""
+    if later.blocks is None or earlier.blocks is None:
+        return Fixed(later.channel @ earlier.channel)
+    blocks = tuple((idx, a @ b) for (idx, a), (_, b) in zip(later.blocks, earlier.blocks))
+    channel = np.zeros(later.channel.shape, dtype=np.result_type(later.channel, earlier.channel))
+    for idx, b in blocks:
+        channel[np.ix_(idx, idx)] = b
+    return Fixed(channel, blocks)
+
+
+SECTORS_FROM = 128  # n from which Channels applies its slots by frame-order sectors
 
 
 def _times(channel: np.ndarray, x: np.ndarray) -> np.ndarray:
     """channel (n, n) on axis 1 of x (P, n, ...)."""
     return np.matmul(channel, x) if x.ndim == 3 else (channel @ x.T).T
+
+
+def _fixed_times(slot: Fixed, x: np.ndarray) -> np.ndarray:
+    """A fixed slot's channel on axis 1 of x (P, n, ...), block by block where it has ``blocks``."""
+    if slot.blocks is None:
+        return _times(slot.channel, x)
+    out = np.empty(x.shape, dtype=np.result_type(x, slot.channel))
+    for idx, block in slot.blocks:
+        out[:, idx] = _times(block, x[:, idx])
+    return out
 
 
 def _along(v: np.ndarray | None, x: np.ndarray) -> np.ndarray:
@@ -132,20 +178,39 @@ def _active(slot: Own) -> list[list[Choice]]:
     return list(groups.values())
 
 
+def _sector_phases(slot: Own, group: list[Choice]) -> tuple[list[np.ndarray], np.ndarray]:
+    """(channel's column blocks per sector, right frame (choices, sectors)) of a group (memoised)."""
+    key = tuple(id(c) for c in group)
+    if key not in slot._cache:
+        s = group[0].channel
+        phases = np.array([[1.0 if c.right is None else c.right[idx[0]] for idx in slot.sectors] for c in group])
+        slot._cache[key] = [np.ascontiguousarray(s[:, idx]) for idx in slot.sectors], phases.astype(complex)
+    return slot._cache[key]
+
+
 def _applied(slot: Own, x: np.ndarray) -> list[tuple[Choice, np.ndarray]]:
     """(choice, its channel on axis 1 of x (P, n, ...)) for the active choices of an own slot; the channel
-    each group shares is read once for all its choices."""
+    each group shares is read once for all its choices (by sectors where the slot has them)."""
     out = []
     for group in _active(slot):
-        y = _times(group[0].channel, np.concatenate([_along(c.right, x) for c in group]))
-        out += [(c, _along(c.left, part)) for c, part in zip(group, np.split(y, len(group)))]
+        if all(c.right is None for c in group):
+            y = _times(group[0].channel, x)
+            parts = [y] * len(group)
+        elif slot.sectors is None:
+            parts = np.split(_times(group[0].channel, np.concatenate([_along(c.right, x) for c in group])),
+                             len(group))
+        else:
+            columns, phases = _sector_phases(slot, group)
+            z = np.stack([_times(col, x[:, idx]) for col, idx in zip(columns, slot.sectors)])
+            parts = list((phases @ z.reshape(len(columns), -1)).reshape((len(group),) + z.shape[1:]))
+        out += [(c, _along(c.left, part)) for c, part in zip(group, parts)]
     return out
 
 
 def apply_poles(slot, x: np.ndarray) -> np.ndarray:
     """Pole-tracked states x (6, n) or (6, n, c) after ``slot``."""
     if isinstance(slot, Fixed):
-        return _times(slot.channel, x)
+        return _fixed_times(slot, x)
     out = np.zeros_like(x)
     for c, y in _applied(slot, x):
         out[c.perm] += y * c.prob.reshape((6,) + (1,) * (x.ndim - 1))
@@ -155,7 +220,12 @@ def apply_poles(slot, x: np.ndarray) -> np.ndarray:
 def pull_back(slot, f: np.ndarray) -> np.ndarray:
     """A linear functional f (6, n) of pole-tracked states after ``slot``, as a functional of those before."""
     if isinstance(slot, Fixed):
-        return f @ slot.channel
+        if slot.blocks is None:
+            return f @ slot.channel
+        out = np.empty(f.shape, dtype=np.result_type(f, slot.channel))
+        for idx, block in slot.blocks:
+            out[:, idx] = f[:, idx] @ block
+        return out
     out = np.zeros(f.shape, dtype=complex)
     for group in _active(slot):
         rows = np.concatenate([f[c.perm] if c.left is None else f[c.perm] * c.left for c in group])
@@ -168,7 +238,7 @@ def pull_back(slot, f: np.ndarray) -> np.ndarray:
 def apply_twirl(slot, x: np.ndarray) -> np.ndarray:
     """Twirl-space states x (4, n, c) after ``slot`` (constant probabilities only: not the recovery)."""
     if isinstance(slot, Fixed):
-        return _times(slot.channel, x)
+        return _fixed_times(slot, x)
     out = np.zeros_like(x)
     for c, y in _applied(slot, x):
         out += float(c.prob[0]) * np.tensordot(c.ideal.conj(), y, axes=(1, 0))
@@ -221,6 +291,10 @@ class Channels:
         self.basis = np.eye(self.n, dtype=complex).reshape(self.n, self.m, self.d2)
         order = np.tile(frame_phase_exponents(system.levels), self.m)
         self.delta_order = order[:, None] - order[None, :]
+        self.sectors = tuple(np.flatnonzero(order == o) for o in np.unique(order))  # equal frame order
+        self.off = self.delta_order != 0  # the elements outside the sectors' blocks
+        if self.n < SECTORS_FROM:  # small spaces: dense products are cheaper than the per-sector calls
+            self.sectors = None
         self._memo: dict = {}
 
     def _matrix(self, v: np.ndarray) -> np.ndarray:
@@ -256,7 +330,31 @@ class Channels:
         z4 = (np.abs(self.delta_order) % 4 == 0) & ~keep
         return np.where(keep, s, 0.0), float(np.abs(s[z4]).max()) if z4.any() else 0.0
 
+    def slots(self) -> dict:
+        """Memo of slots built from the matrices in ``_memo``: a fresh one whenever ``_memo`` is replaced (a copy
+        of these channels under other virtual Zs, ``analysis.anatomy.recompensated``)."""
+        if getattr(self, "_slots_of", None) is not self._memo:
+            self._slots_of, self._slots = self._memo, {}
+        return self._slots
+
+    def fixed(self, key, channel) -> Fixed:
+        """``blocked(channel)``, memoised under ``key`` (None: not memoised); dense without sectors."""
+        if self.sectors is None:
+            return Fixed(channel)
+        if key is None:
+            return blocked(channel, self.sectors, self.off)
+        if ("fixed", key) not in self.slots():
+            self.slots()[("fixed", key)] = blocked(channel, self.sectors, self.off)
+        return self.slots()[("fixed", key)]
+
     def own_slot(self, pauli_set: str, role: str, tg_ns: float) -> Own:
+        """The target's own slot of ``role`` (memoised: its sector blocks are read once)."""
+        key = ("own", pauli_set, role, round(tg_ns, 9))
+        if key not in self.slots():
+            self.slots()[key] = self._own_slot(pauli_set, role, tg_ns)
+        return self.slots()[key]
+
+    def _own_slot(self, pauli_set: str, role: str, tg_ns: float) -> Own:
         theta = THETA_OF_ROLE[role]
         choices = []
         for code, phase, prob in role_choices(pauli_set, role):
@@ -269,7 +367,9 @@ class Channels:
             else:
                 choice = Choice(prob, pole_map(u), ideal_superop(u), self.idle(tg_ns))
             choices.append(choice)
-        return Own(tuple(choices))
+        constant = self.sectors is not None and all(
+            c.right is None or all(np.all(c.right[idx] == c.right[idx[0]]) for idx in self.sectors) for c in choices)
+        return Own(tuple(choices), self.sectors if constant else None)
 
     def other_slot(self, carrier: str, role: str, pulse_probability: float, tg_ns: float) -> tuple[np.ndarray, float]:
         """(channel, twirl residual) of a slot of another carrier that pulses with ``pulse_probability``."""
@@ -310,15 +410,19 @@ class CaseModel:
 
     def _role(self, role: str, equator: float) -> list:
         ch, slots = self.channels, []
-        gap = ch.idle(self.gap_ns)
+        gap = ch.fixed(("idle", round(self.gap_ns, 9)), ch.idle(self.gap_ns))
         for c in self.order:
             if c == ch.k:
-                slots += [ch.own_slot(self.pauli_set, role, self.tg_ns), Fixed(gap)]
+                slots += [ch.own_slot(self.pauli_set, role, self.tg_ns), gap]
             else:
                 p = pulse_probability(self.pauli_set, role, equator)
-                channel, res = ch.other_slot(c, role, p, self.tg_ns)
+                key = ("other", c, role, p, round(self.tg_ns, 9))
+                if key not in ch.slots():
+                    channel, res = ch.other_slot(c, role, p, self.tg_ns)
+                    ch.slots()[key] = ch.fixed(None, channel), res
+                other, res = ch.slots()[key]
                 self.residual = max(self.residual, res)
-                slots.append(Fixed(gap @ channel))
+                slots.append(_product(gap, other))
         return _merged(slots)
 
     @property
@@ -331,7 +435,7 @@ def _merged(slots: list) -> list:
     out = []
     for s in slots:
         if isinstance(s, Fixed) and out and isinstance(out[-1], Fixed):
-            out[-1] = Fixed(s.channel @ out[-1].channel)
+            out[-1] = _product(s, out[-1])
         else:
             out.append(s)
     return out
@@ -513,13 +617,28 @@ EXACT_COLUMNS = ["L1", "L2", "subspace_error", "A_predicted", "eps_exact", "alph
                  "lambda_dep", "lambda_dep_phase_rad", "lambda_leak", "F_pro", "twirl_residual", "n_max"]
 
 
+def fits_of_exact(points: list[np.ndarray], fidelities: list[np.ndarray]) -> list[dict]:
+    """``<model>`` -> eps_of_exact_<model>, A_of_exact_<model> per decay (fidelity at its data points),
+    unweighted; decays with the same number of points fitted together (``analysis.rb.fit_decays``)."""
+    out = [{} for _ in points]
+    sizes = [len(p) for p in points]
+    for size in sorted(set(sizes)):
+        rows = [i for i, m in enumerate(sizes) if m == size]
+        ns, fs = np.array([points[i] for i in rows]), np.array([fidelities[i] for i in rows])
+        for name in MODELS:
+            for i, fit in zip(rows, fit_decays(ns, fs, name)):
+                out[i].update({f"eps_of_exact_{name}": fit["eps"], f"A_of_exact_{name}": fit["A"]})
+    return out
+
+
 def exact_case(channels: Channels, case, target: str, tg_ns: float, tb_ns: float, pauli_set: str,
-               rb: dict) -> tuple[dict, list[dict]]:
+               rb: dict, fit: bool = True) -> tuple[dict, list[dict]]:
     """Exact quantities (key columns of rb_eps.csv, then ``EXACT_COLUMNS`` and the fits of the exact decay)
     and the exact decay (one row per N) of one case, target and t_b [ns]; ``channels`` of that target.
 
     The paper's and the stage's models are fitted to the exact decay at the stage's data points
-    (unweighted: the infinite-sample mean has no noise), ``<model>`` -> eps, A in ``fits_of_exact``.
+    (unweighted: the infinite-sample mean has no noise), ``<model>`` -> eps, A in ``fits_of_exact``;
+    ``fit`` False: without them (the row's ``_points`` and ``_fidelity`` kept for :func:`fits_of_exact`).
     """
     gap = tb_ns if len(case.carriers) == 1 else (tb_ns - tg_ns) / 2
     n_max = n_max_for(1e3 * rb["span_us"], tg_ns, tb_ns)
@@ -527,10 +646,8 @@ def exact_case(channels: Channels, case, target: str, tg_ns: float, tb_ns: float
     key = {**case.rows_for(target), "pauli_set": pauli_set, "tg_ns": tg_ns, "tb_ns": tb_ns,
            "ts_ns": 2 * (tg_ns + tb_ns)}
     points = data_points(n_max, rb["data_points"])
-    fits = {}
-    for name in MODELS:
-        fit = fit_decay(points, decay["fidelity"][points], name)
-        fits.update({f"eps_of_exact_{name}": fit["eps"], f"A_of_exact_{name}": fit["A"]})
+    fits = fits_of_exact([points], [decay["fidelity"][points]])[0] if fit else {
+        "_points": points, "_fidelity": decay["fidelity"][points]}
     row = {**key, **{k: out[k] for k in EXACT_COLUMNS if k != "n_max"}, "n_max": n_max, **fits}
     decays = [{**key, "n_pi2": int(n), "fidelity_exact": float(f), "P2_exact": float(p)}
               for n, f, p in zip(decay["n_pi2"], decay["fidelity"], decay["P2"])]
@@ -549,14 +666,15 @@ def exact_cases(system: OpenSystem, pulses: dict, table, cases, tg_ns: float, pa
         pairs = {d[0]: pulses[d] for d in case.drives}
         for target in case.carriers:
             channels = Channels(system, target, pairs, comp)
-            for tb in buffers(case.mode, tg_ns, rb):
-                row, decay = exact_case(channels, case, target, tg_ns, float(tb), pauli_set, rb)
+            for tb in map(float, buffers(case.mode, tg_ns, rb)):
+                row, decay = exact_case(channels, case, target, tg_ns, tb, pauli_set, rb, fit=False)
                 rows.append(row)
                 decays += decay
                 if log:
-                    log(f"{case.mode} {case.drives} target {target} t_b = {float(tb):g} ns: L1 = {row['L1']:.3g}, "
+                    log(f"{case.mode} {case.drives} target {target} t_b = {tb:g} ns: L1 = {row['L1']:.3g}, "
                         f"L2 = {row['L2']:.3g}, eps_exact = {row['eps_exact']:.4g}, A = {row['A_predicted']:.3f}")
-    return rows, decays
+    fits = fits_of_exact([r.pop("_points") for r in rows], [r.pop("_fidelity") for r in rows])
+    return [{**r, **f} for r, f in zip(rows, fits)], decays
 
 
 def leakage_table(exact: pd.DataFrame, fits: pd.DataFrame) -> pd.DataFrame:
