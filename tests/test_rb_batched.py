@@ -72,3 +72,13 @@ def test_batched_leakage_rates_equal_one_by_one():
     assert many == [leakage_rates(N, p) for p in p2]
     assert many[1] == {"leakage_per_step": 0.0, "seepage_per_step": 0.0, "p2_inf": pytest.approx(3e-3)}
     assert many[0]["leakage_per_step"] == pytest.approx(0.02 * (1 - np.exp(-0.03)), rel=0.1)
+
+
+def test_blocks_of_the_batched_fit_give_the_numbers_of_one_block(batched, monkeypatch):
+    """fit_batched goes through its rows in cache-sized blocks: rows are independent, so any block size
+    gives the same bits (here 7 rows per block against all 3 x 40 resamples at once)."""
+    import wahwah.analysis.rb as rb
+
+    cases, fits = batched
+    monkeypatch.setattr(rb, "LM_BLOCK_ROWS", 7)
+    assert all(f.equals(g) for f, g in zip(fit_cases(cases, RESAMPLES, [10 + i for i in range(len(cases))]), fits))

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import curve_fit
 
 from wahwah.experiments.coherence import coherence_signals
 from wahwah.physics.device import Transmon
@@ -36,6 +35,8 @@ def one_over_e_time(rate_e: float, rate_g: float) -> float:
 
 def fit_ramsey(t: np.ndarray, s: np.ndarray, f_guess_GHz: float, t2_guess_ns: float) -> dict:
     """Fit the fringe; returns the parameters, T2 (1/e time, ns), T_e and T_g (ns)."""
+    from scipy.optimize import curve_fit  # imported where used (0.3 s per process)
+
     p0 = [s[0], 0.5 / t2_guess_ns, 0.5 / t2_guess_ns**2, f_guess_GHz, 0.0, 0.0]
     lo = [-2, 0, 0, 0.5 * f_guess_GHz, -np.pi, -0.5]
     hi = [2, np.inf, np.inf, 1.5 * f_guess_GHz, np.pi, 0.5]
@@ -48,6 +49,8 @@ def fit_ramsey(t: np.ndarray, s: np.ndarray, f_guess_GHz: float, t2_guess_ns: fl
 
 def fit_echo(t: np.ndarray, s: np.ndarray, t2_guess_ns: float) -> dict:
     """Fit the echo decay; T2 (ns) is its 1/e time, n its exponent."""
+    from scipy.optimize import curve_fit  # imported where used (0.3 s per process)
+
     p, _ = curve_fit(echo_model, t, s, p0=[s[0], t2_guess_ns, 1.0],
                      bounds=([-2, 1e-3 * t2_guess_ns, 0.5], [2, 1e3 * t2_guess_ns, 4.0]), maxfev=20000)
     amp, t2, n = p

@@ -22,8 +22,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import least_squares
-from scipy.stats import qmc
 
 from wahwah.analysis.readout import extract_populations, extract_populations_prerotated
 from wahwah.config.configtools import ConfigError, file_setting, key_path
@@ -135,6 +133,8 @@ def global_stage(problem: Problem, points: int, box: float, seed: int, costs=Non
 
     ``costs(zs)``: the costs of a stack of points (default: one after the other).
     """
+    from scipy.stats import qmc  # imported where used: scipy.stats costs 0.6 s per process
+
     sample = qmc.Sobol(len(problem.names), scramble=True, seed=seed).random(points)
     low, _ = problem.bounds()
     z = np.maximum(np.vstack([np.zeros(len(problem.names)), box * (2 * sample - 1)]), low)
@@ -143,6 +143,8 @@ def global_stage(problem: Problem, points: int, box: float, seed: int, costs=Non
 
 def local_fit(problem: Problem, z0: np.ndarray, max_nfev: int, fixed: dict | None = None) -> dict:
     """Bounded least squares from ``z0``; ``fixed`` {index: z} holds parameters (the profile)."""
+    from scipy.optimize import least_squares  # imported where used (0.3 s per process)
+
     fixed = fixed or {}
     free = [i for i in range(len(problem.names)) if i not in fixed]
     low, high = problem.bounds()

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import least_squares
 
 from wahwah.analysis.rb_models import MODELS, SEEPAGE, Model, eps_of
 from wahwah.analysis.rb_tables import CASE_COLUMNS, extrapolations, linear_extrapolation, select_case
@@ -29,6 +28,8 @@ __all__ = ["AIC_MARGIN", "CASE_COLUMNS", "LEAKAGE_ASYMPTOTE", "MODELS", "Model",
            "leakage_rates", "leakage_rates_many", "linear_extrapolation", "select_case", "select_model", "sem"]
 
 SEM_FLOOR = 1e-6  # smallest sigma of a mean point (zero-noise synthetic data)
+BOOTSTRAP_RTOL = 1e-8  # a resample's refit stops once an accepted step is this small (relative)
+LM_BLOCK_ROWS = 1024  # rows per block of the batched Levenberg-Marquardt
 AIC_MARGIN = 10.0  # AIC drop the leakage family must achieve to be selected
 LEAKAGE_ASYMPTOTE = 0.45  # ... with an asymptote below this (two-level depolarisation gives 1/2)
 
@@ -84,6 +85,8 @@ def _least_squares(ns: np.ndarray, fs: np.ndarray, m: Model, sigmas) -> np.ndarr
     Every case's starts (:func:`initial_guesses`) refined at once (``fit_batched``, all cases in one
     batch), the best of each case polished by scipy's trust-region reflective method (analytic Jacobian).
     """
+    from scipy.optimize import least_squares  # imported where used: the tables and figures importing this module never fit
+
     ws = np.ones(ns.shape) if sigmas is None else 1.0 / np.asarray(sigmas, float)
     starts = _grid_starts(ns, fs, m, ws, 3)
     count = np.array([len(s) for s in starts])
@@ -138,7 +141,8 @@ def fit_batched(n: np.ndarray, f_batch: np.ndarray, model: str | Model, theta0: 
     Marquardt-scaled damping per row (x1/3 on an accepted step, x10 on a rejected one); steps are
     projected onto the bounds, and parameters on a bound whose gradient points outward are held.
     A row stops after ``iterations`` iterations, or earlier once an accepted step moved none of its
-    parameters by more than ``rtol`` of its size (0: never early). Rows are independent.
+    parameters by more than ``rtol`` of its size (0: never early). Rows are independent, and go
+    through in blocks of ``LM_BLOCK_ROWS`` (the same numbers as all at once; the block's arrays stay in cache).
     """
     m, n = _model(model), np.asarray(n, float)
     y = np.atleast_2d(np.asarray(f_batch, float))
@@ -146,6 +150,17 @@ def fit_batched(n: np.ndarray, f_batch: np.ndarray, model: str | Model, theta0: 
     n = np.broadcast_to(n, y.shape)
     lo, hi = np.array(m.lower), np.array(m.upper)
     theta = np.clip(np.broadcast_to(np.asarray(theta0, float), (len(y), m.k)), lo, hi)
+    for b in range(0, len(y), LM_BLOCK_ROWS):
+        block = slice(b, b + LM_BLOCK_ROWS)
+        theta[block] = _levenberg_marquardt(n[block], y[block], w[block], m, theta[block], iterations, rtol)
+    return theta
+
+
+def _levenberg_marquardt(n: np.ndarray, y: np.ndarray, w: np.ndarray, m: Model, theta: np.ndarray, iterations: int,
+                         rtol: float) -> np.ndarray:
+    """:func:`fit_batched` of one block: n, y, w (R, m), theta (R, k) the clipped start."""
+    lo, hi = np.array(m.lower), np.array(m.upper)
+    theta = theta.copy()
     e = m.decays(n, theta)  # the exponentials at theta, kept: each iteration takes only the trial's
     res = (m.value(n, theta, e) - y) * w
     cost = (res**2).sum(-1)
@@ -198,7 +213,7 @@ def _bootstraps(ns: np.ndarray, f_seqs: list[np.ndarray], m: Model, draws: list,
     rows = np.repeat(np.arange(len(ns)), r)
     theta = fit_batched(ns[rows], np.concatenate([means for means, _ in draws]), m,
                         np.stack([fit["theta"] for fit in fits])[rows],
-                        np.concatenate([s for _, s in draws]) if sigma_from_sem else None)
+                        np.concatenate([s for _, s in draws]) if sigma_from_sem else None, rtol=BOOTSTRAP_RTOL)
     q = [(1 - level) / 2, (1 + level) / 2]
     out, first = [], np.cumsum(r) - r
     for c, fit in enumerate(fits):

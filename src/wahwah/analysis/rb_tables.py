@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy import stats
+from scipy.special import ndtri, stdtrit  # the normal and Student-t quantiles (scipy.stats costs 0.6 s to import)
 
 
 def linear_extrapolation(ts_ns, eps, eps_ci_low, eps_ci_high, first: int = 10, level: float = 0.95,
@@ -19,12 +19,12 @@ def linear_extrapolation(ts_ns, eps, eps_ci_low, eps_ci_high, first: int = 10, l
     t, y, lo, hi = (np.asarray(a, float)[order] for a in (ts_ns, eps, eps_ci_low, eps_ci_high))
     if t.size < 3:
         raise ValueError("the extrapolation needs at least three points")
-    sigma = np.maximum((hi - lo) / (2 * stats.norm.ppf((1 + ci_level) / 2)), 1e-15)
+    sigma = np.maximum((hi - lo) / (2 * ndtri((1 + ci_level) / 2)), 1e-15)
     x = np.stack([np.ones_like(t), t], axis=-1) / sigma[:, None]
     cov = np.linalg.inv(x.T @ x)
     coef = cov @ x.T @ (y / sigma)
     red_chi2 = float(((x @ coef - y / sigma) ** 2).sum() / (t.size - 2))
-    half = stats.t.ppf((1 + level) / 2, t.size - 2) * np.sqrt(cov[0, 0] * max(red_chi2, 1.0))
+    half = stdtrit(t.size - 2, (1 + level) / 2) * np.sqrt(cov[0, 0] * max(red_chi2, 1.0))
     return {"slope_per_ns": float(coef[1]), "intercept": float(coef[0]), "intercept_ci_low": float(coef[0] - half),
             "intercept_ci_high": float(coef[0] + half), "reduced_chi2": red_chi2, "n_points": int(t.size)}
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize, minimize_scalar
 
 from wahwah.physics.model import DrivenTransmon
 from wahwah.physics.propagate import pulse_propagator
@@ -105,6 +104,8 @@ def calibrate(op: DrivenTransmon, shape: Shape, theta: float, lambda1: float, dt
     area-preserving estimate, beta from ``shape.beta_ns``. Raises CalibrationError where
     the shape has no area or no amplitude comes within 10 % of the angle.
     """
+    from scipy.optimize import minimize, minimize_scalar  # imported where used: 0.3 s per process
+
     try:
         first = area_amplitude(shape, theta, lambda1)
     except ValueError as exc:

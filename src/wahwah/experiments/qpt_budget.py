@@ -33,7 +33,6 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
 from wahwah.control.gateset import gate_from_row
 from wahwah.experiments.qpt import QaTrain, qa_train, simulate_qpt
@@ -114,6 +113,8 @@ def one_over_f_bounds(t: Transmon) -> tuple[Noise, Noise]:
     """(low, high): the smallest and largest low-frequency amplitude sigma that reproduce Table S2's T1, T2Ramsey
     and T2echo of ``t`` exactly. Low: quasi-static (``noise_from_table``); high: the Ornstein-Uhlenbeck correlation
     time at which the white dephasing vanishes (coherence exp(-t/(2 T1) - sigma^2 chi(t)) 1/e at both times)."""
+    from scipy.optimize import brentq  # imported where used (0.3 s per process)
+
     t1, t2r, t2e = (NS_PER_US * x for x in (t.T1_us, t.T2_ramsey_us, t.T2_echo_us))
     need_r, need_e = 1 - t2r / (2 * t1), 1 - t2e / (2 * t1)
 
