@@ -198,3 +198,45 @@ def profile_table(problem: Problem, post: dict, settings: dict, log=print) -> pd
                           **{f"profiled_{n}": problem.centre[j] + problem.width[j] * pt["z"][j]
                              for j, n in enumerate(problem.names) if j != i}}
                          for pt in points])
+
+
+def variant_fits(problem: Problem, post: dict, inference: dict, extensions=(), discrepancy_groups: dict | None = None,
+                 log=print) -> list[dict]:
+    """The model variants of a calibration beside its product fit ``post`` (JSON-ready, one dict per model):
+    the product model ('calibrated'), each extension {name, switch, centre, width} fitted with the couplings on
+    the coupled-pair observables (:func:`wahwah.analysis.model_comparison.fit_model`), and, if
+    ``discrepancy_groups`` {observation name: group} is given, the model-discrepancy variant
+    (:func:`wahwah.analysis.inference_loo.fit_variant`, one inflation per group, prior scale
+    ``inference.loo.discrepancy.prior_sd_log``). Each warm-starts at the product optimum; each carries the
+    Laplace log-evidence (nan for the discrepancy variant) and ``n_parameters``."""
+    from wahwah.analysis.inference_loo import DISCREPANCY, fit_variant
+    from wahwah.analysis.model_comparison import fit_model
+
+    warm = np.array(min(post["fits"], key=lambda f: f["cost"])["z"])
+    fits = [fit_model(problem, v, inference["fit"], warm, post, log=log) for v in (None, *extensions)]
+    if discrepancy_groups is not None:
+        out = fit_variant(problem, DISCREPANCY, inference["fit"], inference["loo"]["discrepancy"]["prior_sd_log"],
+                          warm, log=log, group_by=discrepancy_groups.__getitem__)
+        fits.append({**out, "switch": "", "n_parameters": len(problem.names) + len(out["inflation"]),
+                     "log_evidence": float("nan")})
+    return fits
+
+
+def variants_table(fits: list[dict]) -> pd.DataFrame:
+    """One row per model of :func:`variant_fits`: model, switch, n_obs, n_parameters, chi2 of the fit rows,
+    Laplace log-evidence and its difference to the product model's, each parameter's mean and sd, and each
+    group's chi2, inflation s_g and sd of log s_g (discrepancy)."""
+    base = next(f["log_evidence"] for f in fits if f["variant"] == "calibrated")
+    rows = []
+    for f in fits:
+        row = {"model": f["variant"], "switch": f.get("switch", ""), "n_obs": f["n_fitted"],
+               "n_parameters": f["n_parameters"], "chi2": f["chi2_fitted"], "log_evidence_laplace": f["log_evidence"],
+               "delta_log_evidence": f["log_evidence"] - base}
+        for n, m, s in zip(f["parameters"], f["mean"], f["sd"]):
+            row[f"mean_{n}"], row[f"sd_{n}"] = m, s
+        for g, c in f["chi2_by_group"].items():
+            row[f"chi2_{g}"] = c
+        for g, v in f["inflation"].items():
+            row[f"inflation_{g}"], row[f"log_inflation_sd_{g}"] = v["s"], v["log_s_sd"]
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -70,15 +70,16 @@ def drop_group(problem: Problem, group: str) -> Problem:
 class Inflated:
     """``problem`` with one variance-inflation factor s_g = exp(u_g) per group (see the module docstring).
 
-    Parameters: the couplings, then ``log_inflation_<group>`` (centre 0, width ``tau``, z >= 0). Duck-types
+    Parameters: the couplings, then ``log_inflation_<group>`` (centre 0, width ``tau``, z >= 0); ``group_by``
+    maps an observation name to its group (default :func:`group_of`, the paper's groups). Duck-types
     the :class:`Problem` interface :func:`fit`, :func:`local_fit`, :func:`laplace` and
     :func:`importance_check` use.
     """
 
-    def __init__(self, problem: Problem, tau: float):
+    def __init__(self, problem: Problem, tau: float, group_by=group_of):
         self.base, self.tau = problem, float(tau)
-        self.groups = tuple(dict.fromkeys(group_of(n) for n in problem.observations))
-        self.index = np.array([self.groups.index(group_of(n)) for n in problem.observations])
+        self.groups = tuple(dict.fromkeys(group_by(n) for n in problem.observations))
+        self.index = np.array([self.groups.index(group_by(n)) for n in problem.observations])
         self.counts = np.bincount(self.index, minlength=len(self.groups)).astype(float)
         p = len(problem.names)
         self.p = p
@@ -182,12 +183,13 @@ def draw_members(names, mean: np.ndarray, cov: np.ndarray, units, draws: int, se
 
 
 def fit_variant(full: Problem, variant: str, settings: dict, tau: float, warm_z: np.ndarray | None, costs=None,
-                log=print, reference: dict | None = None) -> dict:
+                log=print, reference: dict | None = None, group_by=group_of) -> dict:
     """One variant's posterior and the training-side numbers of the table (JSON-ready).
 
     ``full``: the problem of every training observation; ``settings``: config ``inference.fit``; ``tau``:
     the discrepancy prior's scale; ``warm_z``: the all-data optimum (z). ``reference``: the inference
-    stage's posterior (``posterior.json``), used as the 'all' variant instead of fitting again.
+    stage's posterior (``posterior.json``), used as the 'all' variant instead of fitting again. ``group_by``:
+    observation name -> group of the discrepancy factors and ``chi2_by_group`` (default: the paper's groups).
     Returns the couplings' mean, sd and covariance, the fitted observations, each group's chi2 at the
     posterior mean (nominal sigmas; the dropped group's is a prediction), the training cost
     (:func:`training_cost`), and, for the discrepancy model, each group's MAP inflation and its log sd.
@@ -200,7 +202,7 @@ def fit_variant(full: Problem, variant: str, settings: dict, tau: float, warm_z:
         observations, ess = full.observations, reference["importance"]["ess"]
     else:
         if variant == DISCREPANCY:
-            problem = Inflated(full, tau)
+            problem = Inflated(full, tau, group_by)
             start = None if warm_z is None else np.concatenate([warm_z, np.full(len(problem.groups), 0.1)])
             # no importance check: the log inflations sit on their bound (0), where the Gaussian is cut
             res = refit(problem, settings, start, costs, log, global_stage=warm_z is None, importance=False)
@@ -220,7 +222,7 @@ def fit_variant(full: Problem, variant: str, settings: dict, tau: float, warm_z:
     values = full.predict(full.theta(z))
     by_group = {}
     for n in full.observations:
-        by_group.setdefault(group_of(n), []).append(n)
+        by_group.setdefault(group_by(n), []).append(n)
     chi2_group = {g: chi2(full, values, names) for g, names in by_group.items()}
     fitted = [n for n in full.observations if n in observations]
     return {"variant": variant, "dropped": group, "dropped_label": GROUPS[group][0] if group else "",

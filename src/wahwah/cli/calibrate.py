@@ -15,17 +15,47 @@ import numpy as np
 import pandas as pd
 
 from wahwah.analysis.calibrate import (calibrated_device_text, fit_posterior, measurement_config, posterior_table,
-                                       predicted, problem_from_measurements, profile_table, samples_table)
+                                       predicted, problem_from_measurements, profile_table, samples_table,
+                                       variant_fits, variants_table)
+from wahwah.analysis.model_comparison import SWITCHES
 from wahwah.cli.common import add_config, add_device, minimal_config, read_merged, refuse
 from wahwah.config.configtools import ConfigError, file_setting, validate
 from wahwah.config.devicefile import load_device_file
 from wahwah.config.measurements import KINDS, read_measurements
 from wahwah.io import atomic_path, write_json, write_table
-from wahwah.physics.parameters import EXTENSION_PARAMETERS, PARAMETERS
+from wahwah.physics.parameters import EXTENSION_PARAMETERS, PARAMETERS, supplement_values
 
-# what calibrate fits: the couplings of the product model (an extension's parameter, e.g. the bus J, would
-# stay unconstrained by its observables: the model comparison fits those)
+# what --parameters fits: the couplings of the product model (an extension's parameter, e.g. the bus J, stays
+# unconstrained by its observables: --extension fits it on the observables that see it)
 FITTABLE = sorted(set(PARAMETERS) - set(EXTENSION_PARAMETERS))
+# what --extension fits: each switch's parameter (wahwah.analysis.model_comparison.SWITCHES) -> the switch
+EXTENSIONS = {name: switch for switch, (name, _) in SWITCHES.items()}
+
+
+def _specs(texts, option: str, allowed) -> tuple[list[dict], dict]:
+    """([{name, width}], {name: centre}) of ``NAME:WIDTH[:CENTRE]`` arguments of ``option``, NAME in ``allowed``."""
+    out, centres = [], {}
+    for text in texts:
+        parts = text.split(":")
+        if parts[0] in EXTENSIONS and option == "--parameters":
+            raise ConfigError(f"command line (--parameters): '{text}' is a device extension's parameter, which the "
+                              f"product model's observables are blind to; allowed: --extension {parts[0]}:WIDTH[:CENTRE] "
+                              "(fitted on the coupled pair's observables beside the product model)")
+        if parts[0] not in allowed or len(parts) not in (2, 3):
+            raise ConfigError(f"command line ({option}): '{text}'; allowed: NAME:WIDTH[:CENTRE] with NAME in "
+                              f"{sorted(allowed)}")
+        try:
+            values = [float(v) for v in parts[1:]]
+        except ValueError:
+            raise ConfigError(f"command line ({option}): '{text}': WIDTH and CENTRE must be numbers") from None
+        if not values[0] > 0:
+            raise ConfigError(f"command line ({option}): '{text}': the width (1 prior sd) must be > 0")
+        if any(p["name"] == parts[0] for p in out):
+            raise ConfigError(f"command line ({option}): '{parts[0]}' is given twice; allowed: once")
+        out.append({"name": parts[0], "width": values[0]})
+        if len(values) == 2:
+            centres[parts[0]] = values[1]
+    return out, centres
 
 
 def parse_parameters(texts, default: list[dict]) -> tuple[list[dict], dict]:
@@ -35,28 +65,20 @@ def parse_parameters(texts, default: list[dict]) -> tuple[list[dict], dict]:
             raise ConfigError("command line (--parameters): none given and the --config files list no "
                               f"inference.parameters; allowed: NAME:WIDTH[:CENTRE] with NAME in {FITTABLE}")
         return default, {}
-    out, centres = [], {}
-    for text in texts:
-        parts = text.split(":")
-        if parts[0] not in FITTABLE or len(parts) not in (2, 3):
-            raise ConfigError(f"command line (--parameters): '{text}'; allowed: NAME:WIDTH[:CENTRE] with NAME in "
-                              f"{FITTABLE}")
-        try:
-            values = [float(v) for v in parts[1:]]
-        except ValueError:
-            raise ConfigError(f"command line (--parameters): '{text}': WIDTH and CENTRE must be numbers") from None
-        if values[0] <= 0:
-            raise ConfigError(f"command line (--parameters): '{text}': the width (1 prior sd) must be > 0")
-        if any(p["name"] == parts[0] for p in out):
-            raise ConfigError(f"command line (--parameters): '{parts[0]}' is given twice; allowed: once")
-        out.append({"name": parts[0], "width": values[0]})
-        if len(values) == 2:
-            centres[parts[0]] = values[1]
-    return out, centres
+    return _specs(texts, "--parameters", FITTABLE)
 
 
-def settings(args) -> tuple[dict, dict, object, list, dict]:
-    """(run config of the calibration, device mapping, measurements, parameters, centres); raise ConfigError."""
+def parse_extensions(texts, raw: dict) -> list[dict]:
+    """Model-comparison variants {name, switch, centre, width} of ``--extension NAME:WIDTH[:CENTRE]`` arguments
+    (centre: the device file's value, 0 when it has none)."""
+    specs, centres = _specs(texts or [], "--extension", EXTENSIONS)
+    return [{"name": EXTENSIONS[p["name"]], "switch": EXTENSIONS[p["name"]], "width": p["width"],
+             "centre": centres.get(p["name"], supplement_values(raw, [p["name"]])[p["name"]])} for p in specs]
+
+
+def settings(args) -> tuple[dict, dict, object, list, dict, list]:
+    """(run config of the calibration, device mapping, measurements, parameters, centres, extension variants);
+    raise ConfigError."""
     files = list(args.config or [])
     merged = read_merged(files)
     where = lambda parts: file_setting(parts, files, "<schema defaults>")  # noqa: E731
@@ -73,7 +95,33 @@ def settings(args) -> tuple[dict, dict, object, list, dict]:
         raise ConfigError(f"{args.measurements[0]}: no strobe or phase row: the model needs the strobe bias point "
                           "and t_g; allowed: files with at least one")
     params, centres = parse_parameters(args.parameters, run["inference"]["parameters"])
-    return measurement_config(run, m, params), raw, m, params, centres
+    extensions = parse_extensions(args.extension, raw)
+    return measurement_config(run, m, params), raw, m, params, centres, extensions
+
+
+def variant_lines(fits: list[dict]) -> list[str]:
+    """The variants' printout: each model's chi2, log-evidence and its extension's posterior; the inflations."""
+    base = next(f for f in fits if f["variant"] == "calibrated")
+    lines = ["model variants (Laplace log-evidence of the fit rows; the higher wins, a difference of 1 is a factor "
+             "e in the odds, > 3 is strong):",
+             f"  {'model':<16}{'parameters':>11}{'chi2':>10}{'log Z':>10}{'log Z - product':>18}"]
+    for f in fits:
+        if f["inflation"]:
+            continue
+        lines.append(f"  {('product' if f is base else f['variant']):<16}{f['n_parameters']:>11d}"
+                     f"{f['chi2_fitted']:>10.2f}{f['log_evidence']:>10.2f}{f['log_evidence'] - base['log_evidence']:>+18.2f}")
+        for n, m, s in list(zip(f["parameters"], f["mean"], f["sd"]))[len(base["parameters"]):]:
+            lines.append(f"      {n} = {m:.4g} +- {s:.3g} (posterior; the couplings with it: variants.csv)")
+    for f in fits:
+        if not f["inflation"]:
+            continue
+        lines.append("model discrepancy: the inflation s_g of each kind's uncertainties the fit needs "
+                     "(half-normal prior on log s_g; > 1: the model cannot explain that kind at its quoted sigmas):")
+        for g, v in f["inflation"].items():
+            verdict = "> 1: the model misses this kind" if v["log_s"] > 2 * v["log_s_sd"] else "consistent with 1"
+            lines.append(f"  {g:<10} s = {v['s']:.3f} (log s = {v['log_s']:.3f} +- {v['log_s_sd']:.3f}; "
+                         f"chi2 {f['chi2_by_group'][g]:.2f} at the discrepancy fit's mean): {verdict}")
+    return lines
 
 
 def predictions_frame(post: dict, m, held: dict) -> pd.DataFrame:
@@ -108,7 +156,7 @@ def posterior_lines(post: dict) -> list[str]:
 def run(args) -> int:
     start = time.perf_counter()
     try:
-        cfg, raw, m, params, centres = settings(args)
+        cfg, raw, m, params, centres, extensions = settings(args)
         problem = problem_from_measurements(cfg, raw, centres)
     except ConfigError as exc:
         return refuse(exc, "calibration input")
@@ -128,6 +176,13 @@ def run(args) -> int:
     print(f"[3/5] predictions of {len(m.held_out())} held-out measurement(s)", flush=True)
     held = predicted(problem, post, [r["name"] for r in m.held_out() if r["kind"] not in ("rb",)])
     table = predictions_frame(post, m, held)
+    models = []
+    if extensions or args.discrepancy:
+        kinds = {r["name"]: r["kind"] for r in m.rows if r["role"] == "fit"}
+        names = [v["name"] for v in extensions] + (["discrepancy by kind"] if args.discrepancy else [])
+        print(f"[3b/5] model variants: {', '.join(names)} (each warm-started at the product fit)", flush=True)
+        models = variant_fits(problem, post, cfg["inference"], extensions, kinds if args.discrepancy else None,
+                              log=lambda s: print("      " + s, flush=True))
     print(f"posterior ({time.perf_counter() - start:.0f} s; chi2 {post['chi2_observations']:.2f} for "
           f"{post['n_observations']} measurements, importance ESS {post['importance']['ess']:.1f} of "
           f"{post['importance']['draws']}):")
@@ -141,8 +196,11 @@ def run(args) -> int:
         print(f"  held out {r.quantity:<23} measured {r.value:.4g} +- {r.uncertainty:.3g}, predicted "
               + (f"{r.calibrated:.4g} [{r.ci68_low:.4g}, {r.ci68_high:.4g}] ({r.pull:+.2f} sd)"
                  if np.isfinite(r.calibrated) else "- (RB: the workflow's predictive stage)"))
+    if models:
+        print("\n".join(variant_lines(models)))
     meta = {"device": args.device, "measurements": list(args.measurements), "hold_out": list(args.hold_out or []),
-            "parameters": params, "centres": centres, "fit": fits, "config": list(args.config or [])}
+            "parameters": params, "centres": centres, "fit": cfg["inference"]["fit"], "config": list(args.config or []),
+            "extensions": extensions, "discrepancy": bool(args.discrepancy)}
     out.mkdir(parents=True, exist_ok=True)
     write_json(out / "posterior.json", post)
     write_table(out / "inference.csv", posterior_table(post), meta)
@@ -153,6 +211,19 @@ def run(args) -> int:
         tmp.write_text(calibrated_device_text(raw, post, str(out / "inference.csv"),
                                               f"Written by wahwah calibrate from {', '.join(args.measurements)}."))
     written = ["posterior.json", "inference.csv", "samples.csv", "predictions.csv", device_file.name]
+    if models:
+        write_json(out / "variants.json", models)
+        write_table(out / "variants.csv", variants_table(models), meta)
+        written += ["variants.json", "variants.csv"]
+    for f in models:
+        if f.get("switch"):  # the extension's posterior mean (couplings and its parameter) as a device file
+            path = out / f"{raw['name']}_calibrated_{f['variant']}.yaml"
+            with atomic_path(path) as tmp:
+                tmp.write_text(calibrated_device_text(raw, {"parameters": f["parameters"], "posterior_mean": f["mean"]},
+                                                      str(out / "variants.csv"),
+                                                      f"Written by wahwah calibrate --extension from "
+                                                      f"{', '.join(args.measurements)}."))
+            written.append(path.name)
     if args.figures:
         prof = {**cfg["inference"]["profile"]}
         if prof["parameter"] not in problem.names:
@@ -186,6 +257,14 @@ def add_parser(sub) -> None:
                    help=f"parameters to fit, of {FITTABLE} (default: inference.parameters of --config)")
     p.add_argument("--hold-out", action="append", default=[], metavar="KIND", choices=sorted(KINDS),
                    help="keep the rows of KIND out of the fit and predict them (repeatable; rb is always held out)")
+    p.add_argument("--extension", nargs="+", metavar="NAME:WIDTH[:CENTRE]",
+                   help=f"also fit the model variant with a device extension, of {sorted(EXTENSIONS)} (the bus exchange "
+                        "J, MHz), with the couplings on the coupled pair's observables; prints its posterior and Laplace "
+                        "log-evidence beside the product model's, writes variants.csv and <device>_calibrated_<switch>.yaml "
+                        "(prior centre: the device file's value, default 0)")
+    p.add_argument("--discrepancy", action="store_true",
+                   help="also fit the model-discrepancy variant: one inflation s_g of the uncertainties per measurement "
+                        "kind (half-normal prior on log s_g, scale inference.loo.discrepancy.prior_sd_log); prints s_g")
     p.add_argument("--out", metavar="DIR", help="output folder (default: results/calibrate/<device file stem>)")
     p.add_argument("--threads", type=int, default=2, metavar="N", help="processes of the fit (default: %(default)s)")
     p.add_argument("--no-figures", dest="figures", action="store_false",
