@@ -16,7 +16,7 @@ from wahwah.physics.parameters import supplement_values
 
 @pytest.fixture(scope="module")
 def variants(tmp_path_factory):
-    """One call, smallest fit settings: the product fit, the bus variant with J ~ N(0, 0.001 MHz), discrepancy."""
+    """One call, smallest fit settings: the product fit and the bus variant with J ~ N(0, 0.001 MHz)."""
     tmp = tmp_path_factory.mktemp("variants")
     settings = tmp / "small.yaml"
     settings.write_text(yaml.safe_dump({"inference": {"fit": {"sobol_points": 8, "starts": 1, "max_nfev": 10,
@@ -24,9 +24,26 @@ def variants(tmp_path_factory):
     out = tmp / "out"
     # in this process (--threads 1): a fork beside the test runner's threads can deadlock
     assert main(["calibrate", str(ROOT / TRUTH["device"]), str(EXAMPLE / "user_chip.csv"), "--parameters", *PARAMETERS,
-                 "--extension", "bus_coupling_MHz:1e-3:0", "--discrepancy", "--config", str(settings),
-                 "--threads", "1", "--no-figures", "--out", str(out)]) == 0
+                 "--extension", "bus_coupling_MHz:1e-3:0", "--config", str(settings), "--threads", "1",
+                 "--no-figures", "--out", str(out)]) == 0
     return out, {f["variant"]: f for f in json.loads((out / "variants.json").read_text())}
+
+
+@pytest.fixture(scope="module")
+def discrepancy_inputs(variants):
+    """(problem of the example as calibrate builds it, the measurement kind of each row, the fit settings, the
+    product fit's posterior): what ``wahwah calibrate --discrepancy`` hands to ``variant_fits``."""
+    import argparse
+
+    from wahwah.analysis.calibrate import problem_from_measurements
+    from wahwah.cli.calibrate import settings as cli_settings
+
+    args = argparse.Namespace(config=[], device=str(ROOT / TRUTH["device"]), measurements=[str(EXAMPLE / "user_chip.csv")],
+                              hold_out=[], parameters=PARAMETERS, extension=None)
+    cfg, raw, m, _, centres, _ = cli_settings(args)
+    inference = {**cfg["inference"], "fit": {**cfg["inference"]["fit"], "max_nfev": 10}}
+    post = json.loads((variants[0] / "posterior.json").read_text())
+    return problem_from_measurements(cfg, raw, centres), {r["name"]: r["kind"] for r in m.rows}, inference, post
 
 
 def test_bus_variant_pinned_at_zero_is_the_product_fit(variants):
@@ -55,41 +72,40 @@ def test_bus_variant_device_file_loads_and_carries_j(variants):
         {"bus_coupling_MHz": 0.0}
 
 
-def test_no_measurement_kind_of_the_synthetic_chip_needs_inflation(variants):
-    _, fits = variants
-    inflation = fits["discrepancy"]["inflation"]
+def test_no_measurement_kind_of_the_synthetic_chip_needs_inflation(discrepancy_inputs):
+    from wahwah.analysis.calibrate import variant_fits
+    from wahwah.cli.calibrate import variant_lines
+
+    problem, kinds, inference, post = discrepancy_inputs
+    fits = variant_fits(problem, post, inference, (), kinds, log=lambda s: None)
+    assert [f["variant"] for f in fits] == ["calibrated", "discrepancy"]
+    inflation = fits[1]["inflation"]
     assert set(inflation) == {"strobe", "phase", "beta", "leakage"}
-    for kind, v in inflation.items():
+    for kind, v in inflation.items():  # the example is simulated from the model: s = 1 within its sd
         assert v["s"] >= 1.0 and abs(v["log_s"]) <= v["log_s_sd"], (kind, v)
+    lines = [line for line in variant_lines(fits) if " s = " in line]
+    assert len(lines) == 4 and all(line.endswith("consistent with 1") for line in lines)
 
 
-def test_an_inflated_kind_is_found(variants):
+def test_an_inflated_kind_is_found(discrepancy_inputs):
     """The discrepancy fit can fail: with the strobe rows' uncertainties quoted 5x too small (chi2 ~ 25 per row at
-    the product optimum), the strobe kind needs s ~ 5 and the others none."""
-    import argparse
+    the product optimum), the strobe kind needs s ~ 4 and the others none."""
     import dataclasses
 
     import numpy as np
 
-    from wahwah.analysis.calibrate import problem_from_measurements
-    from wahwah.analysis.inference_loo import DISCREPANCY, fit_variant
-    from wahwah.cli.calibrate import settings as cli_settings
+    from wahwah.analysis.calibrate import variant_fits
+    from wahwah.cli.calibrate import variant_lines
 
-    out, _ = variants
-    args = argparse.Namespace(config=[], device=str(ROOT / TRUTH["device"]), measurements=[str(EXAMPLE / "user_chip.csv")],
-                              hold_out=[], parameters=PARAMETERS, extension=None)
-    cfg, raw, m, _, centres, _ = cli_settings(args)
-    problem = problem_from_measurements(cfg, raw, centres)
-    kinds = {r["name"]: r["kind"] for r in m.rows}
+    problem, kinds, inference, post = discrepancy_inputs
     strobe = np.array([kinds[n] == "strobe" for n in problem.observations])
     tight = dataclasses.replace(problem, sigma=np.where(strobe, problem.sigma / 5, problem.sigma))
-    post = json.loads((out / "posterior.json").read_text())
-    warm = np.array(min(post["fits"], key=lambda f: f["cost"])["z"])
-    disc = fit_variant(tight, DISCREPANCY, {**cfg["inference"]["fit"], "max_nfev": 10}, 1.0, warm, log=lambda s: None,
-                       group_by=kinds.__getitem__)["inflation"]
+    fits = variant_fits(tight, post, inference, (), kinds, log=lambda s: None)
+    disc = fits[1]["inflation"]
     assert disc["strobe"]["log_s"] > 2 * disc["strobe"]["log_s_sd"] and 2 < disc["strobe"]["s"] < 8, disc
     for kind in ("phase", "beta", "leakage"):
         assert abs(disc[kind]["log_s"]) <= disc[kind]["log_s_sd"], (kind, disc)
+    assert [line.split()[0] for line in variant_lines(fits) if line.endswith("the model misses this kind")] == ["strobe"]
 
 
 @pytest.mark.parametrize("option", [["--extension", "bus:4"], ["--extension", "bus_coupling_MHz:-1"],
