@@ -14,7 +14,8 @@ import pandas as pd
 
 RULES = ["landscape_optimum", "landscape", "calibrate_gates", "stroboscopic", "superops", "coherence", "virtual_z",
          "idling", "rb_sequences", "rb_noise", "rb_gates", "rb_simulate", "rb_fit", "rb_budget", "readout_pulses12",
-         "readout_calibration", "readout_tuneup", "qpt_simulate", "qpt_analyse"]
+         "readout_calibration", "readout_tuneup", "qpt_simulate", "qpt_analyse", "qpt_budget", "rb_exact", "protocol_run",
+         "inference_fit", "inference_predict", "inference_profile"]
 
 
 def rule_of(name: str) -> str:
