@@ -170,14 +170,17 @@ def _tbs(case: Case, reduced: Reduced) -> tuple:
     return reduced.standard_tb_ns if case.mode == "standard" else (reduced.alternating_tb_ns,)
 
 
-def rb_decays(system: OpenSystem, pairs: dict, table: pd.DataFrame, reduced: Reduced) -> tuple[pd.DataFrame, dict]:
+def rb_decays(system: OpenSystem, pairs: dict, table: pd.DataFrame, reduced: Reduced,
+              simulate=None) -> tuple[pd.DataFrame, dict]:
     """(decays, per-sequence arrays by (case, key)) of :data:`RB_CASES` (``pairs``: ``pulse_pairs``; the
-    undriven transmon of standard RB is not simulated: the held-out numbers read fidelities only)."""
+    undriven transmon of standard RB is not simulated: the held-out numbers read fidelities only).
+    ``simulate``: :func:`run_case`'s (None: the product engine's; the pair engine's with its system)."""
     rows, arrays = [], {}
     for name, case in RB_CASES.items():
         for tb in _tbs(case, reduced):
             r, a = run_case(system, case, pairs, reduced.rb_sequences, reduced.tg_ns, float(tb), reduced.span_ns,
-                            reduced.data_points, compensation(table, case, True), spectators=False)
+                            reduced.data_points, compensation(table, case, True), spectators=False,
+                            simulate=simulate)
             rows += [{**x, "case": name} for x in r]
             arrays.update({(name, k): v for k, v in a.items()})
     return pd.DataFrame(rows), arrays

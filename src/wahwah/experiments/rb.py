@@ -112,12 +112,17 @@ def simulate_rb(system: OpenSystem, sequences: dict[str, Sequences], pulses: dic
     (each evolves on its own: leaving one out changes nothing of the others).
     """
     order = tuple(order or sequences)
-    n = next(iter(sequences.values())).n_sequences
-    n_max = min(s.n_max for s in sequences.values())
-    tg = pulses[order[0]].pi.tg_ns
-    gap = tb_ns if len(order) == 1 else (tb_ns - tg) / 2
-    run = Run(system, sequences, pulses, compensation or {}, n)
+    run = Run(system, sequences, pulses, compensation or {}, next(iter(sequences.values())).n_sequences)
     run.batch = {k: run.batch[k] for k in transmons}
+    return interleave(run, sequences, order, pulses[order[0]].pi.tg_ns, tb_ns, n_points)
+
+
+def interleave(run: Run, sequences: dict[str, Sequences], order: tuple[str, ...], tg_ns: float, tb_ns: float,
+               n_points: np.ndarray) -> RBResult:
+    """The slots of :func:`simulate_rb` on ``run`` (a :class:`Run` or one with its interface): each slot of
+    every carrier in ``order``, then its gap (t_b alone, (t_b - t_g)/2 alternating)."""
+    n_max = min(s.n_max for s in sequences.values())
+    gap = tb_ns if len(order) == 1 else (tb_ns - tg_ns) / 2
 
     def slot(r: Run, role: str, k: int) -> None:
         for c in order:
@@ -206,15 +211,16 @@ def buffers(mode: str, tg_ns: float, settings: dict) -> np.ndarray:
 
 def run_case(system: OpenSystem, case: Case, pulses: dict, sequences: dict[str, Sequences], tg_ns: float,
              tb_ns: float, span_ns: float, n_points: int, compensation: dict,
-             spectators: bool = True) -> tuple[list[dict], dict]:
+             spectators: bool = True, simulate=None) -> tuple[list[dict], dict]:
     """Decay rows (one per target and data point) and per-sequence arrays of one case at one t_b.
 
     ``pulses[(carrier, envelope, parameters)]``: PulsePair; ``sequences[carrier]``: its draws;
-    ``spectators`` False: an undriven transmon is not simulated (its P2_other is nan; nothing else changes).
+    ``spectators`` False: an undriven transmon is not simulated (its P2_other is nan; nothing else changes);
+    ``simulate``: a function with :func:`simulate_rb`'s signature (None: it; the pair engine's for the pair).
     """
     n_max = n_max_for(span_ns, tg_ns, tb_ns)
     seqs = {c: sequences[c].truncated(n_max) for c in case.carriers}
-    result = simulate_rb(system, seqs, {d[0]: pulses[d] for d in case.drives}, tb_ns, data_points(n_max, n_points),
+    result = (simulate or simulate_rb)(system, seqs, {d[0]: pulses[d] for d in case.drives}, tb_ns, data_points(n_max, n_points),
                          compensation, order=case.carriers, transmons=TRANSMONS if spectators else case.carriers)
     rows, arrays = [], {}
     ts = 2 * (tg_ns + tb_ns)
