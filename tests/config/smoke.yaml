@@ -57,6 +57,11 @@ inference:                      # reduced fit, profile and predictive ensemble
     profile: {points: 3, max_nfev: 1}
   model_comparison:             # issue 20 §2 (target adequacy): the bus variant, the LOO stage's tiny counts
     enabled: true
+beyond_rwa:                     # issue 20 §2 (target adequacy): the RB pulses without the RWA, coarse steps (seconds)
+  enabled: true
+  dt_ps: 8.0
+  check_dt_ps: 16.0
+  carrier_phases: 2
 beyond:                         # robustness and AWG realism: one gate time, seconds (CI exercises the stage)
   enabled: true
   width: {max_MHz: 5.0, step_MHz: 0.5}

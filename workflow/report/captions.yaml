@@ -411,6 +411,17 @@ figures:
       leave-one-group-out stage's reduced counts (the same sequences for every model; grey band, the
       paper's value +- 1 sd). The RB and QPT simulations are the product model's at each model's
       parameters: the exchange enters them only through the refitted couplings. Nothing held out enters a fit.
+  beyond_rwa:
+    shows: how much the counter-rotating terms change each RB pulse's leakage, process and virtual-Z phase
+    caption: >-
+      The RB pulses (Q_a and Q_b DRAG, Q_a Wah-Wah of Table S3, π and π/2, at the RB bias point) simulated
+      with the drive line's real field: the counter-rotating terms of the carrier on every transition of both
+      transmons, ps Magnus steps, mean over the carrier phase at the pulse's start (issue 20 §2). Per pulse
+      and transmon (circles Q_a, squares Q_b; filled: full model minus RWA, open: the comparison's
+      numerical floor, the change at a second step plus that at one more level): (a) the largest change of
+      P(2) after the pulse from 0 or 1; (b) the process infidelity between the two propagators on the qubit
+      subspace after the best virtual Z; (c) the change of the virtual-Z phase (on the spectator, the
+      Bloch-Siegert shift integrated over the pulse).
 
 tables:  # name -> what the table holds (a few words)
   scorecard: "every number the paper quotes beside the simulated one"
@@ -444,3 +455,4 @@ tables:  # name -> what the table holds (a few words)
   qpt_distribution_summary: "the difference's distribution per scenario: median, 2.5/97.5 %, percentile of zero, null"
   inference_loo: "per variant (all groups, one left out, discrepancy): posterior, dropped-group chi-squared, inflations, held-out predictions"
   model_comparison: "per model (supplement, calibrated, each extension): parameters, training chi-squared, Laplace evidence, BIC, held-out predictions beside the paper"
+  beyond_rwa: "the RB pulses with and without the RWA per pulse, transmon and quantity: leakage, process infidelity, phase, Bloch-Siegert shift, step and truncation checks"

@@ -43,6 +43,7 @@ DOCS_PAGES = {  # figure or table name (exact, else its longest listed prefix) -
     "optimal_pulses": "modelling/optimal", "chip": "modelling/chip", "simultaneous_rb": "modelling/chip",
     "alt_drag_anatomy": "modelling/alt_drag_anatomy", "qpt_distribution": "modelling/qpt_distribution",
     "inference_loo": "modelling/inference_loo", "model_comparison": "modelling/model_comparison",
+    "beyond_rwa": "modelling/model_comparison",
 }
 DOCS_FALLBACK = "modelling/index"  # a figure or table without an entry
 

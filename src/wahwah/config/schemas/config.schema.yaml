@@ -874,3 +874,24 @@ properties:
       seed: {type: integer, minimum: 0, default: 1, description: seed of the random starts}
       robust_MHz: {type: number, minimum: 0, default: 0.0, description: "robust design (`wahwah design --robust-MHz`): the Wah-Wah and optimal pulses of least worst case over delta +- this width (MHz; Q_b's f12 moved, f01 kept); 0: nominal only; below |delta| of the bias point"}
       robust_points: {type: integer, minimum: 3, default: 3, description: "delta offsets spanning [-robust_MHz, +robust_MHz] over which a robust design takes its worst case (>= 3; an odd number includes delta itself)"}
+  beyond_rwa:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      the RB pulses (Q_a and Q_b DRAG, Q_a Wah-Wah of Table S3, pi and pi/2, at rb.bias_point) without the
+      rotating-wave approximation, against their RWA propagators (issue 20 §2, target `adequacy`,
+      results/tables/beyond_rwa.csv; docs/modelling/model_comparison.md)
+    properties:
+      enabled: {type: boolean, default: false, description: "also build the comparison in `rule all` (the default run leaves it to the `adequacy` target)"}
+      gate_times_ns:
+        description: "gate times compared (each one of rb.gate_times_ns); null: rb.gate_times_ns"
+        type: [array, "null"]
+        default: null
+        minItems: 1
+        items: {$ref: "#/$defs/positive"}
+      dt_ps: {$ref: "#/$defs/positive", default: 4.0, description: "Magnus step (ps) of both propagators (the counter-rotating term turns at 2 f_c = 13 GHz)"}
+      check_dt_ps: {$ref: "#/$defs/positive", default: 2.0, description: "second step (ps, not dt_ps): the table's step_change is the change of each difference at it"}
+      carrier_phases: {type: integer, minimum: 1, default: 4, description: "carrier phases chi = w_c t0 at the pulse's start, uniform in [0, pi): the full model's numbers are their mean (and range)"}
+      levels: {type: [integer, "null"], minimum: 3, default: null, description: "levels per transmon (>= 3); null: numerics.levels"}
+      check_levels: {type: integer, minimum: 3, default: 5, description: "second truncation (not levels): the table's truncation_change is the change of each difference at it"}
