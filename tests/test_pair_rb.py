@@ -2,9 +2,11 @@
 idle's exchange physics, the Magnus step, and the phase/start-time shortcut against direct integration."""
 
 import numpy as np
+import pandas as pd
 import pytest
 from scipy.linalg import expm
 
+from wahwah.analysis.pair_rb import join_pair_columns, pair_rb_rows
 from wahwah.config.devicefile import load_device_file
 from wahwah.experiments.pair_rb import simulate_pair_rb
 from wahwah.experiments.rb import PulsePair, simulate_rb
@@ -103,6 +105,15 @@ def test_idle_swaps_at_resonance_and_dresses_off_it():
     p02 = [np.real(rho_of(sys.idle(t) @ pure(1, 1))[index(0, 2), index(0, 2)]) for t in ts]
     bound = 4 * 2 * j**2 / off.delta_MHz() ** 2  # Rabi amplitude 4 (sqrt2 J)^2 / (delta^2 + 8 J^2)
     assert 0.5 * bound < max(p02) < 1.05 * bound
+    # the readout's basis is the dressed one: the eigenstate of |1a1b> reads (1, 1) and shows no leakage,
+    # though it holds ~ 2 J^2 / delta^2 of the bare |0a2b>
+    w, v = np.linalg.eigh(sys.h0_ref())
+    k = np.argmax(np.abs(v[index(1, 1)]))
+    assert np.abs(v[index(0, 2), k]) ** 2 > 0.5 * 2 * j**2 / off.delta_MHz() ** 2
+    b = PairBatch(sys, 1)
+    b.v[:] = np.outer(v[:, k], v[:, k].conj()).T.reshape(-1)
+    pops = b.idle(37.0).populations()
+    assert pops["qb"][0, 2] < 1e-12 and pops["qa"][0, 1] == pytest.approx(1.0, abs=1e-12)
     # at J = 0 nothing moves
     sys0 = PairSystem(device(), D, DT_NS, closed)
     assert np.real(rho_of(sys0.idle(50.0) @ pure(1, 1))[index(1, 1), index(1, 1)]) == pytest.approx(1.0, abs=1e-12)
@@ -156,3 +167,20 @@ def test_phase_and_start_time_shortcut_is_direct_integration():
     short = with_pair_phase(gate.superop, D, phase + gate.offset * t0)
     assert np.abs(short - direct).max() < 1e-6
     assert np.abs(gate.superop - direct).max() > 1e-2
+
+
+def test_pair_columns_join_the_comparison_table_as_new_columns():
+    """pair_<q>, pair_J0_<q> and their difference join model_comparison.csv; existing columns are untouched,
+    a model without pair rows gets nan, and a clash with an existing column is refused."""
+    table = pd.DataFrame({"model": ["supplement", "calibrated", "bus"], "rb_qb_alt_drag_eps": [0.12, 0.14, 0.13]})
+    pair = pd.DataFrame(pair_rb_rows("bus", "pair", 2.5, {"rb_qb_alt_drag_eps": 0.11, "rb_qb_alt_drag_eps_leakage_spam": 0.2}, 1.0)
+                        + pair_rb_rows("bus", "pair_J0", 0.0, {"rb_qb_alt_drag_eps": 0.15, "rb_qb_alt_drag_eps_leakage_spam": 0.19}, 1.0))
+    out = join_pair_columns(table, pair)
+    pd.testing.assert_frame_equal(out[table.columns], table)
+    bus = out.set_index("model").loc["bus"]
+    assert bus.pair_rb_qb_alt_drag_eps == 0.11 and bus.pair_J0_rb_qb_alt_drag_eps == 0.15
+    assert bus.pair_J_shift_rb_qb_alt_drag_eps == pytest.approx(-0.04)
+    assert np.isnan(out.set_index("model").loc["supplement"].pair_rb_qb_alt_drag_eps)
+    assert (pair.paper == 0.05).all()  # a per-model EPS is judged against the paper's alternating-DRAG value
+    with pytest.raises(ValueError, match="already"):
+        join_pair_columns(out, pair)

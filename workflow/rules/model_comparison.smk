@@ -12,6 +12,8 @@ if RUN["inference"]["enabled"]:
     except ConfigError as exc:
         raise WorkflowError(f"invalid configuration: {exc}") from None
 MC_MODELS = [SUPPLEMENT, CALIBRATED] + [v["name"] for v in MC["variants"]]
+# RB on the coupled pair (pair engine): the variants with the bus exchange J, and the calibrated model (J = 0)
+PAIR_RB_MODELS = [CALIBRATED] + [v["name"] for v in MC["variants"] if v["switch"] == "bus"]
 
 
 def _mc_predict_cfg(wildcards):
@@ -77,11 +79,39 @@ rule model_comparison_predict:
         "../scripts/inference_loo_predict.py"
 
 
+rule model_comparison_pair_rb:
+    input:
+        fit="results/inference/model_comparison/{model}_fit.json",
+        correlation=NOISE_FIT,
+        sequences=f"results/rb/sequences/{RB['pauli_sets'][0]}.npz",
+        code=src("experiments/pair_rb", "analysis/pair_rb"),
+    output:
+        "results/inference/model_comparison/{model}_pair_rb.csv",
+    wildcard_constraints:
+        model="|".join(PAIR_RB_MODELS),
+    params:
+        device=SUPPLEMENT_DEVICE["device"],
+        overrides=SUPPLEMENT_DEVICE["device_overrides"],
+        cfg={"inference": RUN["inference"], **{k: RUN[k] for k in ("pulses", "numerics", "calibration", "rb", "qpt")}},
+        settings=DEC,
+    log:
+        "results/logs/inference/model_comparison/pair_rb_{model}.log",
+    benchmark:
+        "results/benchmarks/model_comparison_pair_rb_{model}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=15,
+    script:
+        "../scripts/model_comparison_pair_rb.py"
+
+
 rule model_comparison_table:
     input:
         fits=expand("results/inference/model_comparison/{model}_fit.json", model=MC_MODELS),
         predictive=expand("results/inference/model_comparison/{model}_predictive.csv", model=MC_MODELS),
-        code=src("analysis/model_comparison"),
+        pair_rb=expand("results/inference/model_comparison/{model}_pair_rb.csv", model=PAIR_RB_MODELS),
+        code=src("analysis/model_comparison", "analysis/pair_rb"),
     output:
         "results/tables/model_comparison.csv",
     params:

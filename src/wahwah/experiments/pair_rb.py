@@ -14,11 +14,11 @@ import numpy as np
 import pandas as pd
 
 from wahwah.control.gateset import gate_from_row
-from wahwah.experiments.predictive import Reduced, rb_decays
+from wahwah.experiments.predictive import Reduced, gate_set, member_system, rb_decays
 from wahwah.experiments.rb import PulsePair, RBResult, Run, interleave
 from wahwah.experiments.rb_sequences import PULSE, Sequences
 from wahwah.physics.device import TRANSMONS
-from wahwah.physics.pair_engine import PairBatch, PairSystem
+from wahwah.physics.pair_engine import PairBatch, PairSystem, pair_system
 
 
 class _Marginal:
@@ -81,3 +81,13 @@ def pair_pulse_pairs(system: PairSystem, table: pd.DataFrame) -> dict:
 def pair_rb_decays(system: PairSystem, table: pd.DataFrame, reduced: Reduced) -> pd.DataFrame:
     """Mean decays (rows of :func:`predictive.rb_decays`) of the predictive stage's RB cases on the pair."""
     return rb_decays(system, pair_pulse_pairs(system, table), table, reduced, simulate=simulate_pair_rb)[0]
+
+
+def member_pair_decays(raw: dict, theta: dict[str, float], cfg: dict, settings: dict, reduced: Reduced,
+                       memo: dict | None = None) -> tuple[pd.DataFrame, float]:
+    """(mean decays on the pair, J/2pi in MHz) of the device mapping ``raw`` with ``theta`` written in (as
+    :func:`predictive.member_system`); the gate set is the product model's (:func:`predictive.gate_set`, ``memo``
+    shared between calls), the noise its Markovian part (:func:`wahwah.physics.pair_engine.pair_system`)."""
+    device, system = member_system(raw, theta, cfg, settings)
+    table = gate_set(device, cfg, reduced.tg_ns, memo)
+    return pair_rb_decays(pair_system(system), table, reduced), device.extensions.bus_coupling_MHz

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.linalg import expm
+from scipy.optimize import linear_sum_assignment
 
 from wahwah.physics.decoherence import Noise, collapse_matrices
 from wahwah.physics.device import TRANSMONS, TWO_PI, Device
@@ -132,6 +133,22 @@ class PairSystem:
         return self._memo[key]
 
 
+    def readout_weights(self) -> np.ndarray:
+        """W (d^2, d^4) with populations p = Re(W vec(rho)) in the dressed basis of H0 + H_J (the readout's).
+
+        The dispersive readout is slow against 1/delta, so it identifies the dressed eigenstates: with J,
+        the eigenstate of |1a1b> holds 2 J^2 / delta^2 of |0a2b>, which is not leakage. Each bare label
+        takes the eigenvector of largest overlap (a one-to-one assignment); at J = 0 W reads the diagonal."""
+        if "readout" not in self._memo:
+            _, v = np.linalg.eigh(self.h0_ref())
+            rows, cols = linear_sum_assignment(-np.abs(v) ** 2)
+            v = v[:, cols[np.argsort(rows)]]  # column i: the dressed state of bare label i
+            d2 = len(v)
+            # p_k = sum_ij conj(v_ik) v_jk rho_ij, rho_ij at column-stacked index i + d2 j
+            self._memo["readout"] = np.einsum("ik,jk->kji", v.conj(), v).reshape(d2, d2 * d2)
+        return self._memo["readout"]
+
+
 def pair_system(system: OpenSystem) -> PairSystem:
     """The pair engine of the product engine's ``system``: its device (with J), levels, Magnus step, Markovian noise."""
     return PairSystem(system.device, system.levels, system.dt_ns, {k: markovian(system.noise[k]) for k in TRANSMONS})
@@ -185,7 +202,7 @@ class PairBatch:
         return self
 
     def populations(self) -> dict[str, np.ndarray]:
-        """Marginal level populations of each transmon: {qa, qb} -> (n, d)."""
+        """Marginal level populations of each transmon in the dressed (readout) basis: {qa, qb} -> (n, d)."""
         d = self.system.levels
-        p = np.real(self.v[:, :: d * d + 1]).reshape(-1, d, d)
+        p = np.real(self.v @ self.system.readout_weights().T).reshape(-1, d, d)
         return {"qa": p.sum(axis=2), "qb": p.sum(axis=1)}
