@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 from scipy.linalg import expm
 
-from wahwah.analysis.pair_rb import join_pair_columns, pair_rb_rows
+from wahwah.analysis.pair_rb import join_pair_columns, leakage_per_step, pair_rb_rows
 from wahwah.config.devicefile import load_device_file
 from wahwah.experiments.pair_rb import simulate_pair_rb
 from wahwah.experiments.rb import PulsePair, simulate_rb
@@ -184,3 +184,12 @@ def test_pair_columns_join_the_comparison_table_as_new_columns():
     assert (pair.paper == 0.05).all()  # a per-model EPS is judged against the paper's alternating-DRAG value
     with pytest.raises(ValueError, match="already"):
         join_pair_columns(out, pair)
+
+
+def test_leakage_per_step_from_the_leaked_population():
+    """P2(N) = L1 / (L1 + L2) (1 - (1 - L1 - L2)^N) gives back L1; no leakage gives nan."""
+    n = np.arange(0.0, 40.0, 4.0)
+    for l1, l2 in ((0.04, 0.02), (0.003, 0.01)):
+        p2 = l1 / (l1 + l2) * (1 - (1 - l1 - l2) ** n)
+        assert leakage_per_step(n, p2) == pytest.approx(l1, rel=1e-6)
+    assert np.isnan(leakage_per_step(n, 0 * n))

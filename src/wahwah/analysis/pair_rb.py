@@ -8,7 +8,9 @@ engine's Markovian noise). Their difference is what the exchange J does to a num
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
+from scipy.optimize import curve_fit
 
 from wahwah.analysis.predictions import (HELD_OUT, SELECTION, HeldOut, eps_rows, first, held_out_models,
                                         held_out_values)
@@ -32,11 +34,27 @@ def pair_rb_values(decays: pd.DataFrame, intercept_points: int) -> dict[str, flo
     alt = select_case(eps, "qb", "alternating", "drag", "drag")
     for model in SELECTION:
         out[f"rb_qb_alt_drag_eps_{model}"] = first(alt[alt.model == model])
+    for other in ("drag", "wahwah"):
+        sel = select_case(decays, "qb", "alternating", "drag", other).sort_values("n_pi2")
+        out[f"rb_qb_alt_{other}_L1"] = leakage_per_step(sel.n_pi2.to_numpy(float), sel.P2_target_mean.to_numpy(float))
     return out
 
 
+def leakage_per_step(n: np.ndarray, p2: np.ndarray) -> float:
+    """Leakage rate L1 per step from the mean leaked population P2(N) = P_inf (1 - lambda^N), lambda = 1 - L1 - L2
+    (rate equations of a leaking two-level subspace, Wood & Gambetta 2018): L1 = P_inf (1 - lambda). Not an
+    estimator the paper could use (it reads no P2 in RB); nan without leakage to fit."""
+    if len(n) < 3 or np.nanmax(p2) < 1e-9:
+        return float("nan")
+    (p_inf, lam), _ = curve_fit(lambda x, a, b: a * (1 - b**x), n, p2, p0=(max(p2.max(), 1e-6), 0.9),
+                                bounds=([0.0, 0.0], [1.0, 1.0]))
+    return float(p_inf * (1 - lam))
+
+
 def paper(quantity: str) -> HeldOut:
-    """The paper's value of a quantity (a per-model alternating-DRAG EPS: the selected one's)."""
+    """The paper's value of a quantity (a per-model alternating-DRAG EPS: the selected one's; L1: not quoted)."""
+    if quantity.endswith("_L1"):
+        return HeldOut(float("nan"), float("nan"), "1", "", "leakage per step (not quoted)")
     return HELD_OUT.get(quantity, HELD_OUT["rb_qb_alt_drag_eps"])
 
 
