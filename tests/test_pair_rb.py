@@ -173,8 +173,8 @@ def test_pair_columns_join_the_comparison_table_as_new_columns():
     """pair_<q>, pair_J0_<q> and their difference join model_comparison.csv; existing columns are untouched,
     a model without pair rows gets nan, and a clash with an existing column is refused."""
     table = pd.DataFrame({"model": ["supplement", "calibrated", "bus"], "rb_qb_alt_drag_eps": [0.12, 0.14, 0.13]})
-    pair = pd.DataFrame(pair_rb_rows("bus", "pair", 2.5, {"rb_qb_alt_drag_eps": 0.11, "rb_qb_alt_drag_eps_leakage_spam": 0.2}, 1.0)
-                        + pair_rb_rows("bus", "pair_J0", 0.0, {"rb_qb_alt_drag_eps": 0.15, "rb_qb_alt_drag_eps_leakage_spam": 0.19}, 1.0))
+    pair = pd.DataFrame(pair_rb_rows("bus", "pair", 2.5, {"rb_qb_alt_drag_eps": 0.11, "rb_qb_alt_drag_eps_leakage_spam": 0.2})
+                        + pair_rb_rows("bus", "pair_J0", 0.0, {"rb_qb_alt_drag_eps": 0.15, "rb_qb_alt_drag_eps_leakage_spam": 0.19}))
     out = join_pair_columns(table, pair)
     pd.testing.assert_frame_equal(out[table.columns], table)
     bus = out.set_index("model").loc["bus"]

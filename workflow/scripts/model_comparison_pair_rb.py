@@ -36,7 +36,7 @@ for engine in ("pair", "pair_J0"):
     j_model = j if engine == "pair" else j_model
     values = pair_rb_values(decays, cfg["rb"]["extrapolation_points"])
     cpu = time.process_time() - start
-    rows += pair_rb_rows(post["variant"], engine, j, values, cpu)
+    rows += pair_rb_rows(post["variant"], engine, j, values)
     log.info("%s %s (J/2pi = %.3f MHz): %s; %.1f s CPU", post["variant"], engine, j,
              ", ".join(f"{q} {v:.4g}" for q, v in values.items()), cpu)
 write_table(snakemake.output[0], pd.DataFrame(rows),

@@ -58,10 +58,10 @@ def paper(quantity: str) -> HeldOut:
     return HELD_OUT.get(quantity, HELD_OUT["rb_qb_alt_drag_eps"])
 
 
-def pair_rb_rows(model: str, engine: str, j_MHz: float, values: dict[str, float], cpu_s: float) -> list[dict]:
+def pair_rb_rows(model: str, engine: str, j_MHz: float, values: dict[str, float]) -> list[dict]:
     """Tidy rows (one per quantity) of one model and engine, with the paper's value and sd."""
     return [{"model": model, "engine": engine, "bus_coupling_MHz": j_MHz, "quantity": q, "value": v,
-             "paper": paper(q).paper, "paper_sd": paper(q).paper_sd, "cpu_s": cpu_s} for q, v in values.items()]
+             "paper": paper(q).paper, "paper_sd": paper(q).paper_sd} for q, v in values.items()]
 
 
 def join_pair_columns(table: pd.DataFrame, pair: pd.DataFrame) -> pd.DataFrame:
