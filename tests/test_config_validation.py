@@ -127,6 +127,29 @@ def test_unknown_bias_point_for_library_users():
         load_device(DEVICE_FILE, 9)
 
 
+def _reversed_keys(value):
+    if isinstance(value, dict):
+        return {k: _reversed_keys(value[k]) for k in reversed(list(value))}
+    return [_reversed_keys(v) for v in value] if isinstance(value, list) else value
+
+
+def test_params_text_does_not_depend_on_the_merge_order(tmp_path):
+    """Snakemake merges override files in a key order of its own and reruns a rule whose params' text changes:
+    a merged config whose mappings come in another order validates to the same text. Fig. 2's own phase step
+    leaves the inference stage's trains (played at the measurement file's steps) as they were, to the byte."""
+    base_file, user = tmp_path / "config.yaml", tmp_path / "user.yaml"
+    base_file.write_text(yaml.safe_dump(BASE, sort_keys=False))
+    change = {"stroboscopic": {"phase_step_deg": {"pi": 200.0}}}
+    user.write_text(yaml.safe_dump(change))
+    merged = deep_merge(copy.deepcopy(BASE), change)
+    plain, _ = validate_run_config(merged, [str(base_file), str(user)])
+    shuffled, _ = validate_run_config(_reversed_keys(merged), [str(base_file), str(user)])
+    assert list(_reversed_keys(merged)) != list(merged) and repr(shuffled) == repr(plain)
+    default, _ = validate_run_config(copy.deepcopy(BASE), [str(base_file)])
+    assert plain["stroboscopic"]["phase_step_deg"]["pi"] == 200.0
+    assert repr(shuffled["inference_stroboscopic"]) == repr(default["inference_stroboscopic"])
+
+
 def test_default_config_is_valid_and_defaults_filled(tmp_path):
     cfg, device = run_with(tmp_path)
     assert cfg["numerics"]["levels"] == 4 and device["name"] == "vesterinen2014"

@@ -77,8 +77,9 @@ def test_parameter_change_reruns_only_dependents(smoke_build, tmp_path):
     change.write_text(yaml.safe_dump({"stroboscopic": {"phase_step_deg": {"pi": 200.0}}}))
     built = snakemake(workdir, configfiles=[change])
     assert {"results/strobe/pi.csv", "results/figures/fig2.pdf", "results/tables/scorecard.csv"} <= built
+    # the inference stage plays the trains at the measurement file's phase steps: it does not rerun
     assert not {"results/gates/bias1.csv", "results/strobe/pi2.csv", "results/figures/fig1.pdf",
-                "results/figures/figS2.pdf", "results/device/bias1.json"} & built
+                "results/figures/figS2.pdf", "results/device/bias1.json", "results/inference/posterior.json"} & built
 
 
 def test_bad_config_stops_before_any_result(tmp_path):

@@ -59,6 +59,23 @@ def load_yaml(path: str | Path, what: str = "file") -> dict:
     return data
 
 
+def ordered_like(value: Any, reference: Any) -> Any:
+    """``value`` with every mapping's keys in the order ``reference`` (a config file) gives them, the others after.
+
+    Snakemake merges config files in an order of its own, and a rule reruns when the text of its params
+    changes, key order included: a run whose override file only reorders a section (or leaves the values
+    a rule reads unchanged) must not rerun that rule.
+    """
+    if isinstance(value, dict):
+        ref = reference if isinstance(reference, dict) else {}
+        keys = [k for k in ref if k in value] + [k for k in value if k not in ref]
+        return {k: ordered_like(value[k], ref.get(k)) for k in keys}
+    if isinstance(value, list):
+        ref = reference if isinstance(reference, list) else []
+        return [ordered_like(v, ref[i] if i < len(ref) else None) for i, v in enumerate(value)]
+    return value
+
+
 def load_schema(name: str) -> dict:
     """The packaged JSON schema ``name`` (``config`` or ``device``)."""
     text = resources.files("wahwah.config.schemas").joinpath(f"{name}.schema.yaml").read_text()

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections import Counter
 
-from wahwah.config.configtools import ConfigError, file_setting, key_path, load_yaml, validate
+from wahwah.config.configtools import ConfigError, file_setting, key_path, load_yaml, ordered_like, validate
 from wahwah.config.devicefile import TRANSMONS, load_device_file
 from wahwah.config.measurements import check_against_run, read_measurements
 from wahwah.config.pulsetable import table_key
@@ -18,8 +18,9 @@ def validate_run_config(config: dict, configfiles: list[str]) -> tuple[dict, dic
     """Return (filled config, validated device mapping); raise ConfigError naming file and key."""
     files = [str(f) for f in configfiles]
     default_file = files[-1] if files else "<config>"
-    for f in files:  # a key given twice in one file (Snakemake's loader keeps the last silently)
-        load_yaml(f, "config file")
+    loaded = [load_yaml(f, "config file") for f in files]  # a key given twice in one file: Snakemake keeps the last
+    if loaded:  # key order as the lowest-precedence file (the workflow's `configfile:`) has it, whatever overrides
+        config = ordered_like(config, loaded[0])
 
     def where(parts: list) -> str:
         return file_setting(parts, files, default_file)
