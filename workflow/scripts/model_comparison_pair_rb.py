@@ -1,5 +1,9 @@
 """Held-out RB of one model on the coupled pair (issue 20 §2): its posterior mean with its J (engine ``pair``)
-and with J = 0 (``pair_J0``), the pair engine at the Markovian noise, the product model's gate set."""
+and with J = 0 (``pair_J0``), the pair engine at the Markovian noise, the product model's gate set.
+
+The LOO stage's reduced experiments (``inference.loo.predictive``: standard t_b points, data points), but all
+of the RB stage's sequences: the pair's cost is its gate superoperators, not the sequences, and J's shift of
+the alternating-DRAG EPS is smaller than the spread between subsets of the sequences."""
 
 import json
 import time
@@ -16,12 +20,12 @@ from wahwah.io import read_arrays, write_table
 
 log = logger(snakemake)
 p = snakemake.params
-loo = p.cfg["inference"]["loo"]["predictive"]
+arrays, _ = read_arrays(snakemake.input.sequences)
+sequences = {k: from_arrays(arrays, k, p.cfg["rb"]["pauli_sets"][0]) for k in ("qa", "qb")}
+loo = {**p.cfg["inference"]["loo"]["predictive"], "rb_sequences": sequences["qb"].n_sequences}
 cfg = {**p.cfg, "inference": {**p.cfg["inference"], "predictive": {**p.cfg["inference"]["predictive"], **loo}}}
 raw = load_device_file(p.device, p.overrides)
 post = json.loads(open(snakemake.input.fit).read())
-arrays, _ = read_arrays(snakemake.input.sequences)
-sequences = {k: from_arrays(arrays, k, cfg["rb"]["pauli_sets"][0]) for k in ("qa", "qb")}
 settings = resolved_noise(snakemake, p.settings)
 reduced = reduced_settings(cfg, sequences, False)
 theta = dict(zip(post["parameters"], post["mean"]))
