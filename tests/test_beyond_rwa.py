@@ -15,12 +15,12 @@ import pandas as pd
 import pytest
 
 from wahwah.config.configtools import ConfigError
-from wahwah.experiments.beyond_rwa import (check_config, compare_pulses, qubit_comparison, resolved_settings,
-                                           sequence_bounds)
+from wahwah.experiments.beyond_rwa import (check_config, compare_pulses, compare_trains, qubit_comparison,
+                                           resolved_settings, sequence_bounds)
 from wahwah.physics.device import TWO_PI, load_device
-from wahwah.physics.lab_frame import bloch_siegert_coefficients, full_propagators
+from wahwah.physics.lab_frame import bloch_siegert_coefficients, full_propagators, full_train_propagators
 from wahwah.physics.model import DrivenTransmon, driven_transmon, ladder_terms
-from wahwah.physics.propagate import pulse_propagator
+from wahwah.physics.propagate import idle, pulse_propagator, with_phase
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape, area_amplitude
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -135,10 +135,28 @@ def test_convergence_in_the_step():
     assert errs[1] < 1e-6  # amplitude error at 4 ps, against full - RWA differences of 1e-4 .. 1e-2
 
 
+def test_drive_phase_is_a_frame_rotation_with_a_shifted_carrier_phase():
+    """Without the RWA a drive phase phi is still D(phi) U D(phi)^dagger, but of the pulse at carrier phase chi - phi
+    (the counter-rotating term turns the other way); a train's pulse j starts at (j - 1)(t_g + t_b)."""
+    dev = load_device(DEVICE, 1)
+    op = driven_transmon(dev, "qb", "qa", 3)
+    wc = TWO_PI * dev.carrier_GHz("qa")
+    shape = Shape(4.0, beta_ns=0.3, sigma_ns=1.0)
+    phi, chi, tb = 1.1, 0.4, 0.5
+    direct = full_propagators(op, shape, 0.5, wc, 0.002, [chi], phase_rad=phi)[0]
+    rotated = with_phase(full_propagators(op, shape, 0.5, wc, 0.002, [chi - phi])[0], phi)
+    assert np.max(np.abs(direct - rotated)) < 1e-12
+    assert np.max(np.abs(direct - with_phase(full_propagators(op, shape, 0.5, wc, 0.002, [chi])[0], phi))) > 1e-4
+    train = full_train_propagators(op, shape, 0.5, wc, phi, 2, tb, 0.002, [chi])[0]
+    second = full_propagators(op, shape, 0.5, wc, 0.002, [chi + wc * (shape.tg_ns + tb)], phase_rad=2 * phi)[0]
+    assert np.max(np.abs(train - idle(op, tb) @ second @ idle(op, tb) @ direct)) < 1e-12
+
+
 def gates_table(dev, tg: float = 16.0) -> pd.DataFrame:
     """A gates table of the RB pulses at tg (area amplitudes, not calibrated: enough for the comparison)."""
     rows = []
     for target, envelope, params, am, fm, beta in (("qa", "drag", "calibrated", 0, 0, 0.6),
+                                                    ("qa", "drag", "paper", 0, 0, 0.6),
                                                     ("qb", "drag", "calibrated", 0, 0, 0.7),
                                                     ("qa", "wahwah", "paper", 0.9, 12.5, 0.9)):
         for theta, angle in (("pi", np.pi), ("pi/2", np.pi / 2)):
@@ -152,7 +170,8 @@ def gates_table(dev, tg: float = 16.0) -> pd.DataFrame:
 
 def test_comparison_table_of_the_rb_pulses():
     """One row per pulse, transmon and quantity; RWA and full close; the spectator's phase change is the Bloch-Siegert
-    prediction within 20 %; checks converged; the sequence bounds follow from the rows."""
+    prediction within 20 %; checks converged; the Fig. 2 trains likewise (none at another bias point); the sequence
+    bounds follow from the rows."""
     import yaml
 
     from wahwah.config.runconfig import validate_run_config
@@ -173,6 +192,13 @@ def test_comparison_table_of_the_rb_pulses():
     spect = table[(table.transmon == "qb") & (table.carrier == "qa")].set_index(["pulse", "quantity"]).difference
     for pulse in ("qa_drag_pi_tg16", "qa_wahwah_pi_tg16"):
         assert spect[(pulse, "phase_deg")] == pytest.approx(spect[(pulse, "phase_bs_predicted_deg")], rel=0.2)
+    trains = compare_trains(dev, gates_table(dev), settings, log=lambda _: None)
+    assert len(trains) == 4 * 2 * 3 and set(trains.kind) == {"train"}
+    qb = trains[(trains.transmon == "qb") & (trains.quantity == "train_P2_from_1")]
+    assert np.all(np.abs(qb.difference) <= 0.02 * qb.rwa + 1e-5)
+    assert trains.step_change.max() < 1e-5  # 8 ps against 16 ps (the default 4 ps against 2 ps: < 1e-7)
+    settings_b2 = {**settings, "strobe": {**settings["strobe"], "bias_point": 2}}
+    assert compare_trains(dev, gates_table(dev), settings_b2, log=lambda _: None).empty
     bounds = sequence_bounds(table, settings)
     assert set(bounds.quantity) == {"leakage_change_per_sequence", "eps_change_bound", "pulses_per_sequence"}
     n = bounds[(bounds.quantity == "pulses_per_sequence") & (bounds.envelope == "drag")].difference.iloc[0]

@@ -5,7 +5,9 @@ line's real field (:mod:`wahwah.physics.lab_frame`: counter-rotating terms of th
 steps) and compared, in the carrier frame, with the RWA propagator of the same calibrated pulse at the same step.
 The counter-rotating term depends on the carrier's phase chi = w_c t0 at the pulse's start (an RB sequence plays its
 pulses at many t0): every full-model number is the mean over ``carrier_phases`` values of chi uniform in [0, pi),
-with its range. Time in ns, frequencies in rad/ns unless a name says otherwise.
+with its range. The trains of Figs. 2 and S2 (training data of the inference stage) are compared the same way
+(:func:`compare_trains`). Table rows: ``kind`` pulse, train or bound (:func:`sequence_bounds`). Time in ns,
+frequencies in rad/ns unless a name says otherwise.
 """
 
 from __future__ import annotations
@@ -15,18 +17,19 @@ import pandas as pd
 
 from wahwah.config.configtools import ConfigError, file_setting, key_path
 from wahwah.control.gates import virtual_z
-from wahwah.control.gateset import rb_pulses
+from wahwah.control.gateset import gate_from_row, rb_pulses, select_gate
 from wahwah.experiments.rb_sequences import n_max_for
 from wahwah.physics.device import TRANSMONS, TWO_PI, Device
-from wahwah.physics.lab_frame import bloch_siegert_coefficients, full_propagators
+from wahwah.physics.lab_frame import bloch_siegert_coefficients, full_propagators, full_train_propagators
 from wahwah.physics.model import driven_transmon
-from wahwah.physics.propagate import node_times, pulse_propagator
+from wahwah.physics.propagate import node_times, pulse_propagator, train_propagators
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS
 
 QUANTITIES = {  # quantity -> unit
     "P2_from_0": "probability", "P2_from_1": "probability", "process_infidelity": "1",
     "process_infidelity_after_z": "1", "phase_deg": "deg", "phase_bs_predicted_deg": "deg",
     "bloch_siegert_01_peak_kHz": "kHz", "bloch_siegert_12_peak_kHz": "kHz",
+    "train_P2_from_0": "probability", "train_P2_from_1": "probability", "train_process_infidelity_after_z": "1",
 }
 
 
@@ -86,9 +89,12 @@ def resolved_settings(cfg: dict) -> dict:
     own, rb = cfg["beyond_rwa"], cfg["rb"]
     tgs = [float(t) for t in (own["gate_times_ns"] or rb["gate_times_ns"])]
     tb = rb["alternating"]["tb_min_ns"]
+    strobe = cfg["stroboscopic"]
     return {**own, "gate_times_ns": tgs, "levels": own["levels"] or cfg["numerics"]["levels"],
             "bias_point": rb["bias_point"], "drag_parameters": rb["drag_parameters"], "span_ns": 1e3 * rb["span_us"],
-            "alternating_tb_ns": {t: float(tb) if tb is not None else t + 4.0 for t in tgs}}
+            "alternating_tb_ns": {t: float(tb) if tb is not None else t + 4.0 for t in tgs},
+            "strobe": {k: strobe[k] for k in ("bias_point", "tg_ns", "buffer_ns", "n_pulses", "phase_step_deg",
+                                              "pulse_parameters")}}
 
 
 def check_config(cfg: dict, files: list[str]) -> None:
@@ -124,24 +130,74 @@ def compare_pulses(device: Device, gates: pd.DataFrame, settings: dict, log=prin
             carrier = TWO_PI * device.carrier_GHz(pulse.carrier)
             for k in TRANSMONS:
                 theta = THETAS[pulse.theta] if k == pulse.carrier else 0.0
-                runs = {}
-                for key, levels, dt_ps in (("main", settings["levels"], settings["dt_ps"]),
-                                           ("step", settings["levels"], settings["check_dt_ps"]),
-                                           ("levels", settings["check_levels"], settings["dt_ps"])):
-                    op = driven_transmon(device, k, pulse.carrier, levels)
-                    runs[key] = pulse_numbers(op, pulse.shape, pulse.amplitude, carrier, theta, 1e-3 * dt_ps, phases)
-                for quantity, (rwa, full) in runs["main"].items():
-                    diff = float(np.mean(full)) - rwa
-                    check = {key: float(np.mean(runs[key][quantity][1])) - runs[key][quantity][0]
-                             for key in ("step", "levels")}
-                    rows.append({"bias_point": device.bias_point, "tg_ns": float(tg), "pulse": name,
-                                 "carrier": pulse.carrier, "envelope": pulse.envelope, "theta": pulse.theta,
-                                 "parameters": pulse.parameters, "transmon": k, "quantity": quantity,
-                                 "unit": QUANTITIES[quantity], "rwa": rwa, "full": float(np.mean(full)),
-                                 "full_min": float(np.min(full)), "full_max": float(np.max(full)), "difference": diff,
-                                 "step_ps": settings["dt_ps"], "step_change": abs(check["step"] - diff),
-                                 "levels": settings["levels"], "truncation_change": abs(check["levels"] - diff),
-                                 "A_theta_MHz": pulse.amplitude * MHZ_PER_RAD_NS})
+                runs = _checked_runs(settings, lambda levels, dt: pulse_numbers(
+                    driven_transmon(device, k, pulse.carrier, levels), pulse.shape, pulse.amplitude, carrier, theta,
+                    dt, phases))
+                rows += _rows(runs, settings, kind="pulse", bias_point=device.bias_point, tg_ns=float(tg), pulse=name,
+                              carrier=pulse.carrier, envelope=pulse.envelope, theta=pulse.theta,
+                              parameters=pulse.parameters, transmon=k, A_theta_MHz=pulse.amplitude * MHZ_PER_RAD_NS)
+            log(f"{name}: done")
+    return pd.DataFrame(rows)
+
+
+def _rows(runs: dict, settings: dict, **keys) -> list[dict]:
+    """Tidy rows of one pulse (or train) on one transmon from its runs main, step and levels (quantity -> (RWA,
+    full values per carrier phase))."""
+    rows = []
+    for quantity, (rwa, full) in runs["main"].items():
+        diff = float(np.mean(full)) - rwa
+        check = {key: float(np.mean(runs[key][quantity][1])) - runs[key][quantity][0] for key in ("step", "levels")}
+        rows.append({**keys, "quantity": quantity, "unit": QUANTITIES[quantity], "rwa": rwa,
+                     "full": float(np.mean(full)), "full_min": float(np.min(full)), "full_max": float(np.max(full)),
+                     "difference": diff, "step_ps": settings["dt_ps"], "step_change": abs(check["step"] - diff),
+                     "levels": settings["levels"], "truncation_change": abs(check["levels"] - diff)})
+    return rows
+
+
+def _checked_runs(settings: dict, numbers) -> dict:
+    """{main, step, levels: numbers(levels, dt_ns)} at the settings' step and truncation and their checks."""
+    return {key: numbers(levels, 1e-3 * dt_ps) for key, levels, dt_ps in (
+        ("main", settings["levels"], settings["dt_ps"]), ("step", settings["levels"], settings["check_dt_ps"]),
+        ("levels", settings["check_levels"], settings["dt_ps"]))}
+
+
+def train_numbers(op, shape, amplitude: float, carrier_rad_ns: float, phase_step_rad: float, n_pulses: int,
+                  buffer_ns: float, dt_ns: float, carrier_phases: np.ndarray) -> dict[str, tuple[float, np.ndarray]]:
+    """quantity -> (RWA value, full values per carrier phase of the first pulse) after a Fig. 2 train of one
+    transmon: P(2) from |0> and |1>, the process infidelity after the best Z between the two train propagators."""
+    u_rwa = train_propagators(pulse_propagator(op, shape, amplitude, dt_ns), op, phase_step_rad, n_pulses, buffer_ns)
+    u_full = full_train_propagators(op, shape, amplitude, carrier_rad_ns, phase_step_rad, n_pulses, buffer_ns, dt_ns,
+                                    carrier_phases)
+    return {"train_P2_from_0": (abs(u_rwa[2, 0]) ** 2, np.abs(u_full[:, 2, 0]) ** 2),
+            "train_P2_from_1": (abs(u_rwa[2, 1]) ** 2, np.abs(u_full[:, 2, 1]) ** 2),
+            "train_process_infidelity_after_z": (0.0, qubit_comparison(u_rwa, u_full)[1])}
+
+
+def compare_trains(device: Device, gates: pd.DataFrame, settings: dict, log=print) -> pd.DataFrame:
+    """The trains of Figs. 2 and S2 (settings['strobe'], the stroboscopic stage's): n Q_a pulses (DRAG and Table S3's
+    Wah-Wah, pi and pi/2 at their phase step), each followed by t_b, on both transmons; empty when the stage's bias
+    point is not the comparison's (its gates are another bias point's)."""
+    strobe = settings["strobe"]
+    if strobe["bias_point"] != device.bias_point:
+        log(f"trains skipped: stroboscopic.bias_point {strobe['bias_point']} is not {device.bias_point}")
+        return pd.DataFrame()
+    phases = carrier_phase_grid(settings["carrier_phases"])
+    carrier = TWO_PI * device.carrier_GHz("qa")
+    rows = []
+    for envelope in ("drag", "wahwah"):
+        for theta in THETAS:
+            row = select_gate(gates, tg_ns=float(strobe["tg_ns"]), target="qa", envelope=envelope, theta=theta,
+                              parameters=strobe["pulse_parameters"])
+            shape, amplitude = gate_from_row(row)
+            phi = np.radians(strobe["phase_step_deg"][theta])
+            name = f"train{strobe['n_pulses']}_qa_{envelope}_{theta.replace('/', '')}_tg{float(strobe['tg_ns']):g}"
+            for k in TRANSMONS:
+                runs = _checked_runs(settings, lambda levels, dt: train_numbers(
+                    driven_transmon(device, k, "qa", levels), shape, amplitude, carrier, phi, strobe["n_pulses"],
+                    strobe["buffer_ns"], dt, phases))
+                rows += _rows(runs, settings, kind="train", bias_point=device.bias_point, tg_ns=float(strobe["tg_ns"]),
+                              pulse=name, carrier="qa", envelope=envelope, theta=theta,
+                              parameters=strobe["pulse_parameters"], transmon=k, A_theta_MHz=amplitude * MHZ_PER_RAD_NS)
             log(f"{name}: done")
     return pd.DataFrame(rows)
 
@@ -155,7 +211,7 @@ def sequence_bounds(table: pd.DataFrame, settings: dict) -> pd.DataFrame:
     Z plus the residual Z error (change of Q_b's phase)^2 / 6 (average infidelity of a Z of that angle).
     """
     rows = []
-    qb = table[table.transmon == "qb"]
+    qb = table[(table.transmon == "qb") & (table.kind == "pulse")]
     for tg, group in qb.groupby("tg_ns"):
         n_pulses = 2 * n_max_for(settings["span_ns"], float(tg), settings["alternating_tb_ns"][float(tg)]) + 1
 
@@ -170,7 +226,7 @@ def sequence_bounds(table: pd.DataFrame, settings: dict) -> pd.DataFrame:
                       for l, s in zip(leak, (qa_pulses, qb_pulses)))
             for quantity, value in (("leakage_change_per_sequence", n_pulses * sum(leak)),
                                     ("eps_change_bound", eps), ("pulses_per_sequence", float(n_pulses))):
-                rows.append({"bias_point": int(group.bias_point.iloc[0]), "tg_ns": float(tg),
+                rows.append({"kind": "bound", "bias_point": int(group.bias_point.iloc[0]), "tg_ns": float(tg),
                              "pulse": f"alternating_{family}_tg{float(tg):g}", "carrier": "qa+qb", "envelope": family,
                              "transmon": "qb", "quantity": quantity, "unit": "1", "difference": value,
                              "step_ps": float(group.step_ps.iloc[0])})

@@ -28,7 +28,7 @@ def pulse_label(row) -> str:
 def rwa_frame(table: pd.DataFrame) -> pd.DataFrame:
     """Tidy rows (panel, pulse, label, transmon, value, floor): per pulse and transmon the largest |difference| of the
     panel's quantities and the numerical floor (largest step_change + truncation_change) beside it."""
-    pulses = table[table.carrier.isin(["qa", "qb"])]
+    pulses = table[table.kind == "pulse"]
     rows = []
     for (pulse, transmon), group in pulses.groupby(["pulse", "transmon"], sort=False):
         first = group.iloc[0]

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from wahwah.physics.model import DrivenTransmon
-from wahwah.physics.propagate import node_times, pulse_propagators
+from wahwah.physics.propagate import idle, node_times, pulse_propagators
 from wahwah.physics.pulses import rotate
 
 
@@ -86,3 +86,21 @@ def bloch_siegert_coefficients(op: DrivenTransmon, carrier_rad_ns: float) -> np.
     c[1:] += push
     c[:-1] -= push
     return c
+
+
+def full_train_propagators(op: DrivenTransmon, shape, amplitude: float, carrier_rad_ns: float, phase_step_rad: float,
+                           n_pulses: int, buffer_ns: float, dt_ns: float, carrier_phases_rad=(0.0,)) -> np.ndarray:
+    """Propagators (B, d, d) of n pulses with drive phases phi, 2 phi, ..., each followed by t_b, without the RWA.
+
+    Pulse j starts at t0_j = (j - 1)(t_g + t_b), so its carrier phase is chi + w_c t0_j (one stack entry per chi at
+    the first pulse); the RWA counterpart is :func:`wahwah.physics.propagate.train_propagators`.
+    """
+    chis = np.atleast_1d(np.asarray(carrier_phases_rad, float))
+    wait = idle(op, buffer_ns)
+    total = np.broadcast_to(np.eye(op.levels, dtype=complex), (len(chis), op.levels, op.levels))
+    for j in range(1, n_pulses + 1):
+        start = (j - 1) * (shape.tg_ns + buffer_ns)
+        u = full_propagators(op, shape, amplitude, carrier_rad_ns, dt_ns, chis + carrier_rad_ns * start,
+                             phase_rad=j * phase_step_rad)
+        total = wait @ u @ total
+    return total
