@@ -104,6 +104,36 @@ def test_lab_frame_and_carrier_frame_agree_and_are_unitary():
         full_propagators(op, shape, 0.3, wc, 0.002, phases, frame="interaction")
 
 
+class WithCounterRotating:
+    """A shape whose unit envelopes carry the counter-rotating term (for QuTiP's solver, an independent integrator)."""
+
+    def __init__(self, shape, carrier_rad_ns: float, chi: float):
+        self.shape, self.wc, self.chi, self.tg_ns = shape, carrier_rad_ns, chi, shape.tg_ns
+
+    def unit_envelopes(self, t):
+        from wahwah.physics.lab_frame import full_quadratures
+
+        i, q = self.shape.unit_envelopes(t)
+        return full_quadratures(i, q, t, self.wc, self.chi)
+
+
+def test_magnus_against_qutips_adaptive_solver():
+    """The full carrier-frame propagator on 2 ps Magnus steps against QuTiP's ODE solver (tight tolerances)."""
+    import qutip
+
+    from wahwah.physics.propagate import reference_propagator
+
+    dev = load_device(DEVICE, 1)
+    op = driven_transmon(dev, "qb", "qa", 3)
+    wc = TWO_PI * dev.carrier_GHz("qa")
+    shape = Shape(3.0, beta_ns=0.3, sigma_ns=0.75)
+    ref = reference_propagator(*(qutip.Qobj(m) for m in (op.h0, op.hx, op.hy)), WithCounterRotating(shape, wc, 0.4),
+                               0.8)
+    u = full_propagators(op, shape, 0.8, wc, 0.002, [0.4])[0]
+    assert np.max(np.abs(u - ref)) < 1e-7
+    assert np.max(np.abs(pulse_propagator(op, shape, 0.8, 0.002) - ref)) > 1e-3  # the RWA differs
+
+
 def test_full_propagator_tends_to_the_rwa_as_the_carrier_grows():
     """Fixed detunings (the carrier-frame energies) and Rabi rate, carrier 2, 8, 32 GHz: the difference falls as 1/f_c."""
     dev = load_device(DEVICE, 1)
