@@ -46,8 +46,11 @@ def leakage_per_step(n: np.ndarray, p2: np.ndarray) -> float:
     estimator the paper could use (it reads no P2 in RB); nan without leakage to fit."""
     if len(n) < 3 or np.nanmax(p2) < 1e-9:
         return float("nan")
-    (p_inf, lam), _ = curve_fit(lambda x, a, b: a * (1 - b**x), n, p2, p0=(max(p2.max(), 1e-6), 0.9),
-                                bounds=([0.0, 0.0], [1.0, 1.0]))
+    try:
+        (p_inf, lam), _ = curve_fit(lambda x, a, b: a * (1 - b**x), n, p2, p0=(max(p2.max(), 1e-6), 0.9),
+                                    bounds=([0.0, 0.0], [1.0, 1.0]))
+    except RuntimeError:  # no convergence (a few flat points, as in a smoke run)
+        return float("nan")
     return float(p_inf * (1 - lam))
 
 
