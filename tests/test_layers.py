@@ -10,7 +10,7 @@ from wahwah.sources import PACKAGE, dependency_files, imported_modules
 
 # Layer order; io, cache and sources sit at the top and import nothing of these.
 LAYERS = ["config", "physics", "control", "experiments", "analysis", "report", "figures", "cli"]
-BASE = {"__init__", "io", "cache", "sources"}
+BASE = {"__init__", "io", "cache", "sources", "scheduling"}
 
 
 def layer_of(module: str) -> int:

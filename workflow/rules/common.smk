@@ -15,6 +15,9 @@ from wahwah.config.configtools import ConfigError, file_setting
 from wahwah.analysis.inference import check_config as check_inference_config
 from wahwah.config.runconfig import validate_run_config
 from wahwah.sources import dependency_files
+from wahwah.scheduling import one_reevaluation_timer
+
+one_reevaluation_timer()  # Snakemake's scheduler otherwise multiplies its wake-up timers (wahwah/scheduling.py)
 
 
 
