@@ -26,6 +26,7 @@ if RUN["model"] == "supplement":
     include: "workflow/rules/inference.smk"
     include: "workflow/rules/inference_loo.smk"
     include: "workflow/rules/model_comparison.smk"
+    include: "workflow/rules/line_sensitivity.smk"
     include: "workflow/rules/beyond_rwa.smk"
 
 

@@ -1,5 +1,7 @@
 """Issue 20 §2: the device model's optional physics (``extensions``): validation, and each switch's physics."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -115,9 +117,11 @@ def test_line_without_bandwidth_and_its_infinite_bandwidth_limit_are_the_held_pu
     op = driven_transmon(device(), "qa", "qa", LEVELS)
     u_held = pulse_propagator(op, held, 0.3, 0.05)
     gaps = []
-    for bandwidth in (1e3, 1e5, 1e7):
+    for bandwidth in (1e3, 1e5, 1e7):  # the line played over t_g and its tail, the tail's free evolution undone
         played = line_shape(shape, Extensions(line_bandwidth_MHz=bandwidth))
-        gaps.append(np.max(np.abs(pulse_propagator(op, played, 0.3, 0.05) - u_held)))
+        assert played.tg_ns == pytest.approx(20.0 + 10 / (2 * np.pi * 1e-3 * bandwidth), abs=0.05)
+        on_line = dataclasses.replace(op, line=played.awg)
+        gaps.append(np.max(np.abs(pulse_propagator(on_line, shape, 0.3, 0.05) - u_held)))
     assert gaps[0] > gaps[1] > gaps[2] and gaps[2] < 1e-4
 
 

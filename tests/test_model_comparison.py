@@ -120,8 +120,8 @@ def test_the_comparison_fits_see_no_held_out_number():
 @pytest.mark.parametrize("change,key,allowed", [
     ({"inference": {"model_comparison": {"variants": [{"name": "calibrated", "switch": "bus", "width": 4.0}]}}},
      "inference.model_comparison.variants[0].name", "other than"),
-    ({"inference": {"model_comparison": {"variants": [{"name": "line", "switch": "line", "width": 100.0}]}}},
-     "inference.model_comparison.variants[0].switch", "bus"),
+    ({"inference": {"model_comparison": {"variants": [{"name": "slopes", "switch": "slopes", "width": 1.0}]}}},
+     "inference.model_comparison.variants[0].switch", "line"),
     ({"inference": {"model_comparison": {"variants": [{"name": "bus", "switch": "bus", "width": -1.0}]}}},
      "inference.model_comparison.variants[0].width", "> 0"),
 ])

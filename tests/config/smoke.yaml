@@ -57,6 +57,7 @@ inference:                      # reduced fit, profile and predictive ensemble
     profile: {points: 3, max_nfev: 1}
   model_comparison:             # issue 20 §2 (target adequacy): the bus variant, the LOO stage's tiny counts
     enabled: true
+    line_bandwidths_MHz: [100.0]  # line_sensitivity: one bandwidth beside no line
 beyond_rwa:                     # issue 20 §2 (target adequacy): the RB pulses without the RWA, coarse steps (seconds)
   enabled: true
   dt_ps: 8.0

@@ -26,12 +26,16 @@ import pandas as pd
 from wahwah.analysis.inference import Problem, check_held_out, measured_values
 from wahwah.analysis.inference_loo import GROUPS, QUANTITIES, chi2, fit_variant, group_of
 from wahwah.experiments import bus
-from wahwah.experiments.observables import beta_gate_times
+from wahwah.experiments.observables import beta_gate_times, simulate
 from wahwah.physics.parameters import with_parameters
 
 SUPPLEMENT, CALIBRATED = "supplement", "calibrated"
 # switch -> (its parameter, the observables that simulate it: simulate(setup, raw, ends, gate_times) -> dict)
-SWITCHES: dict[str, tuple[str, Callable]] = {"bus": ("bus_coupling_MHz", bus.simulate)}
+# (line: the product model's observables, whose every pulse passes the device's drive line)
+SWITCHES: dict[str, tuple[str, Callable]] = {"bus": ("bus_coupling_MHz", bus.simulate),
+                                             "line": ("log10_line_bandwidth_MHz", simulate)}
+# prior centres a switch's parameter may take (log10 MHz for the line: 10 MHz to 10 GHz, the AWG model's range)
+CENTRE_RANGE = {"line": (1.0, 4.0)}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -158,3 +162,11 @@ def check_config(cfg: dict, configfiles: list[str]) -> None:
                               f"'{key_path(parts)}': '{v['name']}' is taken; allowed: a name other than "
                               f"{sorted({SUPPLEMENT, CALIBRATED} | seen)}")
         seen.add(v["name"])
+        if v["switch"] in CENTRE_RANGE:
+            low, high = CENTRE_RANGE[v["switch"]]
+            centre = v.get("centre", 0.0)
+            if not low <= centre <= high:
+                parts = ["inference", "model_comparison", "variants", i, "centre"]
+                raise ConfigError(f"{file_setting(parts, files, files[-1] if files else '<config>')}: key "
+                                  f"'{key_path(parts)}': {centre} (log10 of the line bandwidth in MHz); allowed: "
+                                  f"{low:g} to {high:g} (10 MHz to 10 GHz)")

@@ -28,10 +28,11 @@ import numpy as np
 
 from wahwah.control.batch_calibration import calibrate_amplitude, calibrate_stack
 from wahwah.control.gates import ANGLE_TOLERANCE, BatchCalibration, calibrate, internal_leakages, rotation_angles
+from wahwah.physics.awg import AWG, on_line
 from wahwah.physics.batched import fast_propagators
 from wahwah.physics.device import Device
 from wahwah.physics.model import DrivenTransmon, driven_transmon, f12_shift, frame_shifted
-from wahwah.physics.propagate import embed, node_times, phase_rotation
+from wahwah.physics.propagate import embed, n_steps, node_times, phase_rotation, untail
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, THETAS, Shape, has_area
 
 
@@ -99,6 +100,8 @@ class Envelopes:
     i: np.ndarray  # (B, 2, n)
     q: np.ndarray  # (B, 2, n), for beta = 1 ns
     h: float
+    line: AWG | None = None  # the drive line the nodes cover t_g and the tail of (its propagators undo the tail)
+    tg_ns: float = 0.0  # the pulses' t_g (with a line: the nodes run on over the tail)
 
 
 _GAUSS = np.polynomial.legendre.leggauss(64)  # nodes and weights on [-1, 1]
@@ -119,10 +122,13 @@ def _unit_area(tg_ns: float, Am: float, fm_MHz: float, sigma_ns: float, edge_off
 
 @lru_cache(maxsize=4096)
 def _unit_envelopes(tg_ns: float, dt_ns: float, Am: float, fm_MHz: float, sigma_ns: float,
-                    edge_offset: bool) -> np.ndarray:
-    """(Omega_I, Omega_Q / beta) (2, 2, n) of the unit shape at the Magnus nodes, cached (read-only)."""
-    times, _ = node_times(tg_ns, dt_ns)
-    out = np.array(Shape(tg_ns, Am, fm_MHz, 1.0, sigma_ns=sigma_ns, edge_offset=edge_offset).unit_envelopes(times))
+                    edge_offset: bool, line: AWG | None = None) -> np.ndarray:
+    """(Omega_I, Omega_Q / beta) (2, 2, n) of the unit shape at the Magnus nodes, through the drive ``line``
+    (None: none), cached (read-only). The line is linear, so A_m and beta still enter linearly."""
+    step = tg_ns / n_steps(tg_ns, dt_ns)  # with a line, the steps of [0, t_g] continue over its tail
+    shape = on_line(Shape(tg_ns, Am, fm_MHz, 1.0, sigma_ns=sigma_ns, edge_offset=edge_offset), line, step)
+    times, _ = node_times(shape.tg_ns, step)
+    out = np.array(shape.unit_envelopes(times))
     out.setflags(write=False)
     return out
 
@@ -134,7 +140,9 @@ def envelopes(panel: Panel, Am, fm_MHz) -> Envelopes:
     those of A_m = 0 and A_m = 1 (one quadrature and one envelope per distinct f_m).
     """
     Am, fm = np.atleast_1d(np.asarray(Am, float)), np.atleast_1d(np.asarray(fm_MHz, float))
-    times, h = node_times(panel.tg_ns, panel.dt_ns)
+    line = panel.op_a.line  # the gate's drive line (the probe shares its carrier and line)
+    step = panel.tg_ns / n_steps(panel.tg_ns, panel.dt_ns)
+    times, h = node_times(on_line(panel.shape(0.0, 0.0), line, step).tg_ns, step)
     key = (panel.sigma_ns, panel.edge_offset)
     a0 = _unit_area(panel.tg_ns, 0.0, 0.0, *key)
     fs, inverse = np.unique(fm, return_inverse=True)
@@ -142,10 +150,10 @@ def envelopes(panel: Panel, Am, fm_MHz) -> Envelopes:
     area = a0 + Am * (a1[inverse] - a0)
     first = np.where(has_area(area, panel.tg_ns), panel.theta / (panel.lambda1 * np.where(area > 0, area, 1.0)),
                      np.nan)
-    e0 = _unit_envelopes(panel.tg_ns, panel.dt_ns, 0.0, 0.0, *key)  # (2 quadratures, 2 nodes, n)
-    e1 = np.array([_unit_envelopes(panel.tg_ns, panel.dt_ns, 1.0, float(f), *key) for f in fs]) - e0
+    e0 = _unit_envelopes(panel.tg_ns, panel.dt_ns, 0.0, 0.0, *key, line)  # (2 quadratures, 2 nodes, n)
+    e1 = np.array([_unit_envelopes(panel.tg_ns, panel.dt_ns, 1.0, float(f), *key, line) for f in fs]) - e0
     quads = e0 + Am[:, None, None, None] * e1[inverse]  # (B, 2, 2, n)
-    return Envelopes(first, quads[:, 0], quads[:, 1], h)
+    return Envelopes(first, quads[:, 0], quads[:, 1], h, line, panel.tg_ns)
 
 
 def propagators(op: DrivenTransmon, env: Envelopes, index, amplitude, beta_ns, qubit_block: bool = False) -> np.ndarray:
@@ -155,7 +163,11 @@ def propagators(op: DrivenTransmon, env: Envelopes, index, amplitude, beta_ns, q
     """
     a = np.asarray(amplitude, float)[:, None, None]
     b = np.asarray(beta_ns, float)[:, None, None]
-    return fast_propagators(op, a * env.i[index], a * b * env.q[index], env.h, qubit_block=qubit_block)
+    u = fast_propagators(op, a * env.i[index], a * b * env.q[index], env.h, qubit_block=qubit_block)
+    if env.line is None:
+        return u
+    back = np.diag(untail(op, env.line, env.tg_ns, env.h))
+    return back[: u.shape[-1], None] * u  # the tail's free evolution undone (propagate.pulse_propagator)
 
 
 def train_leakage(panel: Panel, u_b: np.ndarray, phases=None) -> np.ndarray:
@@ -247,7 +259,7 @@ def evaluate(panel: Panel, Am, fm_MHz, x0, beta0) -> dict[str, np.ndarray]:
     good = ok[valid]
     out["valid"][good] = True
     if len(good):
-        sub = Envelopes(est[good], env.i[good], env.q[good], env.h)
+        sub = Envelopes(est[good], env.i[good], env.q[good], env.h, env.line, env.tg_ns)
         out["max_P2b"][good], out["phase_of_max_rad"][good] = leakage(panel, sub, cal.x[valid] * est[good],
                                                                         cal.beta_ns[valid])
     return out

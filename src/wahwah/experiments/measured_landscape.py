@@ -72,7 +72,7 @@ def measured_procedure(panel: Panel, Am: np.ndarray, fm_MHz: np.ndarray, grid: d
     procedure_phases = 2 * np.pi * np.arange(n_phases) / n_phases
     phases = np.concatenate([procedure_phases, panel.phases])
     if len(good):
-        sub = Envelopes(est[valid], env.i[valid], env.q[valid], env.h)
+        sub = Envelopes(est[valid], env.i[valid], env.q[valid], env.h, env.line, env.tg_ns)
         p2 = train_leakage(panel, propagators(panel.op_b, sub, np.arange(len(good)), cal.x[valid] * est[valid],
                                               beta[valid]), phases)
         k = np.argmax(p2[:, :n_phases], axis=1)

@@ -84,6 +84,8 @@ def _row_key(spec: GateSpec, *ops) -> str:
     for op in ops:
         for a in (op.h0, op.hx, op.hy) if isinstance(op, DrivenTransmon) else (op,):
             h.update(np.ascontiguousarray(a).tobytes())
+        if isinstance(op, DrivenTransmon) and op.line is not None:
+            h.update(repr(op.line).encode())
     return h.hexdigest()
 
 

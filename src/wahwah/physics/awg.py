@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import ndtr
 
-from wahwah.physics.propagate import node_times
+from wahwah.physics.propagate import n_steps, node_times
 from wahwah.physics.pulses import MHZ_PER_RAD_NS, Shape, sampled_waveform
 
 FILTERS = ("first_order", "gaussian")
@@ -105,3 +105,46 @@ def node_envelopes(shape: Shape, amplitude: float, awg: AWG | None, window_ns: f
         return amplitude * omega_i, amplitude * omega_q, h
     omega_i, omega_q = played(samples(shape, amplitude, awg), awg, times)
     return omega_i, omega_q, h
+
+
+@dataclass(frozen=True)
+class Distorted:
+    """``shape`` as the line plays it: sampled on ``awg``'s clock, held, low-pass filtered (:func:`played`).
+
+    Behaves as a unit Shape over [0, window_ns] (default: t_g; the filter's tail beyond is cut).
+    """
+
+    shape: Shape
+    awg: AWG
+    window_ns: float | None = None
+
+    @property
+    def tg_ns(self) -> float:
+        return self.shape.tg_ns if self.window_ns is None else self.window_ns
+
+    def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        oi, oq = played(samples(self.shape, 1.0, self.awg), self.awg, t)
+        return oi, oq
+
+
+TAIL_TIME_CONSTANTS = 10.0  # the tail kept: 10 tau (first order, 5e-5 of the last level), 10 s_t (gaussian)
+
+
+def tail_ns(line: AWG, tg_ns: float, dt_ns: float) -> float:
+    """How long (ns) the filter's response after a pulse of ``tg_ns`` is followed: TAIL_TIME_CONSTANTS time
+    constants, rounded up to whole Magnus steps of the pulse (t_g / n_steps(t_g, dt)), so the steps over [0, t_g]
+    are those without the line."""
+    if line.bandwidth_MHz is None:
+        return 0.0
+    f = 1e-3 * line.bandwidth_MHz
+    tau = 1.0 / (2 * np.pi * f) if line.filter == "first_order" else np.sqrt(np.log(2.0)) / (2 * np.pi * f)
+    h = tg_ns / n_steps(tg_ns, dt_ns)
+    return float(np.ceil(TAIL_TIME_CONSTANTS * tau / h - 1e-9) * h)
+
+
+def on_line(shape, line: AWG | None, dt_ns: float):
+    """The pulse a transmon sees through the drive ``line``: ``shape`` itself for None, else :class:`Distorted`
+    over t_g plus the filter's tail (:func:`tail_ns`; ``dt_ns`` the Magnus step). Its propagator is taken back to
+    t_g by the inverse free evolution over the tail (the buffer after the pulse plays the tail: exact while the
+    tail fits in it; beyond, the tail is played before the next pulse instead of under it)."""
+    return shape if line is None else Distorted(shape, line, shape.tg_ns + tail_ns(line, shape.tg_ns, dt_ns))

@@ -15,12 +15,13 @@ across a pulse.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import expm
 
-from wahwah.physics import decoherence, model, propagate, pulses, superop
+from wahwah.physics import awg, decoherence, model, propagate, pulses, superop
 from wahwah.cache import cached_arrays, source_digest
 from wahwah.physics.decoherence import (Noise, correlated_noise_from_table, ensemble, noise_from_table, nodes_needed,
                           telegraph_ensemble)
@@ -160,7 +161,8 @@ class OpenSystem:
                 "lambdas": self.device.lambdas(carrier, transmon, self.levels).tolist(),
                 "offset_rad_ns": self.offset(transmon, carrier), "noise": self.noise[transmon].as_dict(),
                 "detunings_rad_ns": np.asarray(self.detunings[transmon]).tolist(),
-                "code": source_digest(decoherence, model, propagate, pulses, superop)}
+                "code": source_digest(decoherence, model, propagate, pulses, superop),
+                **({} if op.line is None else {"line": dataclasses.asdict(op.line), "line_code": source_digest(awg)})}
 
 
 def open_system(device: Device, levels: int, dt_ns: float, t_max_us: float, quadrature_tol: float,

@@ -22,13 +22,11 @@ here returns the supplement's operators or pulse exactly. Units: rad/ns, ns, MHz
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from wahwah.physics.awg import AWG, played, samples
+from wahwah.physics.awg import Distorted, on_line  # noqa: F401 (Distorted: re-exported)
 from wahwah.physics.device import TWO_PI, Device, Extensions
-from wahwah.physics.model import driven_transmon, ladder_terms
+from wahwah.physics.model import drive_line_of, driven_transmon, ladder_terms
 from wahwah.physics.propagate import _A1, _A2, chain, expm_hermitian, node_times
 from wahwah.physics.pulses import Shape, rotate
 
@@ -85,32 +83,10 @@ def bus_coupling_MHz(g_a_MHz: float, g_b_MHz: float, f_a_GHz: float, f_b_GHz: fl
     return 0.5 * g_a_MHz * g_b_MHz * (1.0 / d_a + 1.0 / d_b)
 
 
-@dataclass(frozen=True)
-class Distorted:
-    """``shape`` as the line plays it: sampled on ``awg``'s clock, held, low-pass filtered (awg.played).
-
-    Behaves as a unit Shape over [0, window_ns] (default: t_g; the filter's tail beyond is cut).
-    """
-
-    shape: Shape
-    awg: AWG
-    window_ns: float | None = None
-
-    @property
-    def tg_ns(self) -> float:
-        return self.shape.tg_ns if self.window_ns is None else self.window_ns
-
-    def unit_envelopes(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        oi, oq = played(samples(self.shape, 1.0, self.awg), self.awg, t)
-        return oi, oq
-
-
-def line_shape(shape: Shape, extensions: Extensions):
-    """The pulse the transmons see: ``shape`` itself without line distortion, else :class:`Distorted`."""
-    if extensions.line_bandwidth_MHz is None:
-        return shape
-    return Distorted(shape, AWG(extensions.line_sample_rate_GSps, extensions.line_filter,
-                                extensions.line_bandwidth_MHz))
+def line_shape(shape: Shape, extensions: Extensions, dt_ns: float = 1e-3):
+    """The pulse the transmons see: ``shape`` itself without line distortion, else :class:`Distorted` over t_g
+    and the filter's tail (:func:`wahwah.physics.awg.on_line`, the tail in whole steps of ``dt_ns``)."""
+    return on_line(shape, drive_line_of(extensions), dt_ns)
 
 
 def slopes(device: Device, drive: str, transmon: str, levels: int) -> np.ndarray:

@@ -9,7 +9,7 @@ Eq. (S-h) corrected so that every transition sits where the frequency table puts
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -24,12 +24,15 @@ if TYPE_CHECKING:  # annotations only: QuTiP is imported where it is used
 class DrivenTransmon:
     """Single-transmon operators under one carrier (rad/ns, numpy arrays d x d).
 
-    h0: diagonal energies in the carrier frame; hx, hy: multiply Omega_I and Omega_Q.
+    h0: diagonal energies in the carrier frame; hx, hy: multiply Omega_I and Omega_Q. line: the drive line
+    every pulse passes (a :class:`wahwah.physics.awg.AWG`, the device's ``extensions.line_*``; None: the
+    analytic envelope reaches the transmon, the supplement's model).
     """
 
     h0: np.ndarray
     hx: np.ndarray
     hy: np.ndarray
+    line: object = None
 
     @property
     def levels(self) -> int:
@@ -42,7 +45,7 @@ class DrivenTransmon:
 
 def frame_shifted(op: DrivenTransmon, shift: np.ndarray) -> DrivenTransmon:
     """``op`` with level l's frame energy moved by shift[l] (rad/ns)."""
-    return DrivenTransmon(op.h0 + np.diag(np.asarray(shift, float)), op.hx, op.hy)
+    return replace(op, h0=op.h0 + np.diag(np.asarray(shift, float)))
 
 
 def f12_shift(levels: int, offset_MHz: float) -> np.ndarray:
@@ -66,7 +69,16 @@ def driven_transmon(device: Device, transmon: str, drive: str, levels: int) -> D
     """Operators of ``transmon`` driven by the carrier of ``drive``."""
     hx, hy = ladder_terms(device.lambdas(drive, transmon, levels))
     h0 = np.diag(device.frame_energies(transmon, drive, levels)).astype(complex)
-    return DrivenTransmon(h0, hx, hy)
+    return DrivenTransmon(h0, hx, hy, drive_line_of(device.extensions))
+
+
+def drive_line_of(extensions):
+    """The AWG model (:class:`wahwah.physics.awg.AWG`) of the device's drive line, None without line distortion."""
+    if extensions.line_bandwidth_MHz is None:
+        return None
+    from wahwah.physics.awg import AWG  # imported where used: awg imports propagate, which imports this module
+
+    return AWG(extensions.line_sample_rate_GSps, extensions.line_filter, extensions.line_bandwidth_MHz)
 
 
 def driven_pair(device: Device, drive: str, levels: int) -> dict[str, DrivenTransmon]:

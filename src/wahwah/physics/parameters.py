@@ -9,6 +9,7 @@ drive, Q_a 0-1 of the omega_01^a drive = 1), frequencies in MHz.
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass
 from typing import Callable
 
@@ -96,6 +97,19 @@ def _extension(key: str) -> tuple[Callable, Callable]:
     return read, write
 
 
+def _log_line_bandwidth() -> tuple[Callable, Callable]:
+    """(read, write) of log10 of the device's ``extensions.line_bandwidth_MHz`` (absent: no line, +inf)."""
+
+    def read(raw: dict) -> float:
+        bandwidth = raw.get("extensions", {}).get("line_bandwidth_MHz")
+        return float("inf") if bandwidth is None else math.log10(float(bandwidth))
+
+    def write(raw: dict, value: float) -> None:
+        raw.setdefault("extensions", {})["line_bandwidth_MHz"] = float(10.0 ** value)
+
+    return read, write
+
+
 PARAMETERS: dict[str, Parameter] = {
     "lambda1_b": Parameter("1", "coupling of the omega_01^a drive to Q_b's 0-1 transition (supplement: 0.5)",
                            *_coupling("qa", "qb", 0), lower=0.0),
@@ -113,12 +127,15 @@ PARAMETERS: dict[str, Parameter] = {
                                   *_f12_offset("qb")),
     "bus_coupling_MHz": Parameter("MHz", "J/2pi of the Q_a-Q_b exchange through the bus (device extension; "
                                   "supplement: 0)", *_extension("bus_coupling_MHz")),
+    "log10_line_bandwidth_MHz": Parameter(
+        "log10 MHz", "log10 of the drive line's 3 dB bandwidth in MHz (device extension line_bandwidth_MHz; "
+        "supplement: no line, +inf)", *_log_line_bandwidth(), lower=1.0),
 }
 
 
 # Parameters of a device extension (issue 20 §2): fitted only by the model comparison, whose observables
 # simulate the extension (the inference stage's product model would leave them unconstrained).
-EXTENSION_PARAMETERS = ("bus_coupling_MHz",)
+EXTENSION_PARAMETERS = ("bus_coupling_MHz", "log10_line_bandwidth_MHz")
 
 
 def unknown(names) -> list[str]:

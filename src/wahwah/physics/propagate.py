@@ -55,7 +55,13 @@ def held_step_ns(tg_ns: float, dt_ns: float, rate_GSps: float) -> float:
 
 def step_propagators(op: DrivenTransmon, shape: Shape, amplitude: float, dt_ns: float,
                      phase_rad: float = 0.0) -> np.ndarray:
-    """Propagator of each Magnus step of a pulse (n, d, d), in the carrier frame."""
+    """Propagator of each Magnus step of a pulse (n, d, d), in the carrier frame; through ``op.line`` if set (then
+    over t_g and the line's tail)."""
+    if op.line is not None:
+        from wahwah.physics.awg import on_line  # imported where used: awg imports this module
+
+        dt_ns = shape.tg_ns / n_steps(shape.tg_ns, dt_ns)  # the steps of [0, t_g], continued over the tail
+        shape = on_line(shape, op.line, dt_ns)
     times, h = node_times(shape.tg_ns, dt_ns)
     hams = []
     for t in times:
@@ -90,8 +96,18 @@ def cumulative(steps: np.ndarray) -> np.ndarray:
 
 def pulse_propagator(op: DrivenTransmon, shape: Shape, amplitude: float, dt_ns: float,
                      phase_rad: float = 0.0) -> np.ndarray:
-    """Propagator of a whole pulse (d, d), in the carrier frame."""
-    return chain(step_propagators(op, shape, amplitude, dt_ns, phase_rad))
+    """Propagator of a whole pulse (d, d), in the carrier frame. Through ``op.line``: over t_g and the line's tail,
+    then the inverse free evolution over the tail (:func:`wahwah.physics.awg.on_line`): a t_g-long gate."""
+    u = chain(step_propagators(op, shape, amplitude, dt_ns, phase_rad))
+    return u if op.line is None else untail(op, op.line, shape.tg_ns, dt_ns) @ u
+
+
+def untail(op: DrivenTransmon, line, tg_ns: float, dt_ns: float) -> np.ndarray:
+    """exp(+i h0 t_tail) (d, d): the free evolution over ``line``'s tail after a pulse of ``tg_ns`` undone (the
+    buffer after the pulse plays it; :func:`wahwah.physics.awg.on_line`)."""
+    from wahwah.physics.awg import tail_ns  # imported where used: awg imports this module
+
+    return np.diag(np.exp(1j * op.energies * tail_ns(line, tg_ns, dt_ns)))
 
 
 def phase_rotation(levels: int, phase_rad) -> np.ndarray:

@@ -17,6 +17,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from wahwah.physics.decoherence import Noise, collapse_matrices, collapse_operators
+from wahwah.physics.awg import on_line, tail_ns
 from wahwah.physics.model import DrivenTransmon, number_operator
 from wahwah.physics.propagate import _A1, _A2, _NODES, chain, n_steps
 from wahwah.physics.pulses import Shape, rotate
@@ -33,6 +34,7 @@ class OpenTransmon:
     l0: np.ndarray
     lx: np.ndarray
     ly: np.ndarray
+    line: object = None  # the drive line (DrivenTransmon.line)
 
     @property
     def levels(self) -> int:
@@ -46,7 +48,7 @@ def open_transmon(op: DrivenTransmon, noise: Noise, detunings: np.ndarray) -> Op
     c_ops = collapse_matrices(noise, d)
     n = np.diag(number_operator(d)).astype(complex)
     l0 = np.array([liouvillian(op.h0 + float(dw) * n, c_ops) for dw in detunings])
-    return OpenTransmon(l0, liouvillian(op.hx), liouvillian(op.hy))
+    return OpenTransmon(l0, liouvillian(op.hx), liouvillian(op.hy), op.line)
 
 
 def liouvillian(h: np.ndarray, c_ops: list[np.ndarray] = ()) -> np.ndarray:
@@ -60,11 +62,16 @@ def liouvillian(h: np.ndarray, c_ops: list[np.ndarray] = ()) -> np.ndarray:
 
 
 def pulse_superop(ot: OpenTransmon, shape: Shape, amplitude: float, dt_ns: float) -> np.ndarray:
-    """Superoperator of a phase-0 pulse for every member (M, D, D), in the carrier frame.
+    """Superoperator of a phase-0 pulse for every member (M, D, D), in the carrier frame (through ``ot.line``: over
+    t_g and the line's tail, then each member's free evolution over the tail undone, as :func:`pulse_propagator`).
 
     Computed in :func:`hermitian_basis`, where every Liouvillian is real (real expm: 2.5x cheaper);
     the same superoperator to rounding (~1e-13).
     """
+    tg = shape.tg_ns
+    if ot.line is not None:  # the steps of [0, t_g], continued over the line's tail
+        dt_ns = tg / n_steps(tg, dt_ns)
+        shape = on_line(shape, ot.line, dt_ns)
     n = n_steps(shape.tg_ns, dt_ns)
     h = shape.tg_ns / n
     starts = np.arange(n) * h
@@ -77,7 +84,8 @@ def pulse_superop(ot: OpenTransmon, shape: Shape, amplitude: float, dt_ns: float
         gens.append(l0[:, None] + drive[None])  # (M, n, D, D)
     first = expm(h * (_A2 * gens[0] + _A1 * gens[1]))
     second = expm(h * (_A1 * gens[0] + _A2 * gens[1]))
-    return u @ chain(np.moveaxis(second @ first, 1, 0)) @ u.conj().T
+    out = u @ chain(np.moveaxis(second @ first, 1, 0)) @ u.conj().T
+    return out if ot.line is None else expm(-tail_ns(ot.line, tg, dt_ns) * ot.l0) @ out  # the tail's free decay undone
 
 
 def hermitian_basis(levels: int) -> np.ndarray:

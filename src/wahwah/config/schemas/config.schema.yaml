@@ -750,6 +750,11 @@ properties:
         default: {}
         properties:
           enabled: {type: boolean, default: false, description: "also build the comparison in `rule all` (the default run leaves it to the `adequacy` target)"}
+          line_bandwidths_MHz:
+            description: "bandwidths (MHz, first-order line) of `results/tables/line_sensitivity.csv` (target `adequacy`): the training observables and the held-out numbers at the calibrated posterior mean with every pulse re-calibrated through the line (a row without a line is always added); nothing is fitted"
+            type: array
+            default: [100000.0, 800.0, 400.0, 200.0, 150.0, 100.0, 75.0, 50.0]
+            items: {$ref: "#/$defs/positive"}
           variants:
             description: "the extensions compared: a name, the device switch it turns on, its parameter's Gaussian prior (centre, width; the parameter's unit)"
             type: array
@@ -761,9 +766,9 @@ properties:
               required: [name, switch, width]
               properties:
                 name: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: "the variant's name (not supplement or calibrated)"}
-                switch: {type: string, enum: [bus], description: "bus: the Q_a-Q_b exchange J through the bus (device extensions.bus_coupling_MHz, parameter bus_coupling_MHz, MHz); line distortion and frequency-dependent couplings are device options, not yet simulated by the training observables"}
-                centre: {type: number, default: 0.0, description: "prior centre of the switch's parameter (bus: J/2pi = 0 MHz, the supplement's model)"}
-                width: {$ref: "#/$defs/positive", description: "prior sd of the switch's parameter (bus: 4 MHz, docs/modelling/model_comparison.md)"}
+                switch: {type: string, enum: [bus, line], description: "bus: the Q_a-Q_b exchange J through the bus (device extensions.bus_coupling_MHz, parameter bus_coupling_MHz, MHz); line: every pulse through the drive line's AWG model (device extensions.line_bandwidth_MHz, parameter log10_line_bandwidth_MHz, log10 MHz: a log prior; centre 1 to 4); frequency-dependent couplings are a device option, not yet simulated by the training observables"}
+                centre: {type: number, default: 0.0, description: "prior centre of the switch's parameter (bus: J/2pi = 0 MHz, the supplement's model; line: log10 of the bandwidth in MHz, 2 = the robustness stage's 100 MHz)"}
+                width: {$ref: "#/$defs/positive", description: "prior sd of the switch's parameter (bus: 4 MHz; line: 0.5, a factor 3 in bandwidth; docs/modelling/model_comparison.md)"}
   chip:
     type: object
     additionalProperties: false
