@@ -759,7 +759,7 @@ properties:
             description: "the extensions compared: a name, the device switch it turns on, its parameter's Gaussian prior (centre, width; the parameter's unit)"
             type: array
             uniqueItems: true
-            default: [{name: bus, switch: bus, centre: 0.0, width: 4.0}]
+            default: [{name: bus, switch: bus, centre: 0.0, width: 4.0}, {name: line, switch: line, centre: 2.0, width: 0.5}]
             items:
               type: object
               additionalProperties: false
