@@ -131,3 +131,14 @@ def test_comparison_refuses_a_bad_line_bandwidth(tmp_path, centre):
     msg = config_error(tmp_path, BASE, change, mc.check_config)
     assert "user.yaml" in msg and "inference.model_comparison.variants[0].centre" in msg and "10 MHz" in msg
     assert "\n" not in msg
+
+
+def test_calibrate_cli_needs_a_centre_for_the_line(raw):
+    from wahwah.cli.calibrate import parse_extensions
+    from wahwah.config.configtools import ConfigError
+
+    assert parse_extensions(["log10_line_bandwidth_MHz:0.5:2"], raw) == [
+        {"name": "line", "switch": "line", "width": 0.5, "centre": 2.0}]
+    with pytest.raises(ConfigError) as err:  # a device without a line has no finite log10 bandwidth
+        parse_extensions(["log10_line_bandwidth_MHz:0.5"], raw)
+    assert "--extension" in str(err.value) and "\n" not in str(err.value)

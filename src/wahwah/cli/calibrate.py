@@ -6,6 +6,8 @@ Parses and formats only: the problem is :func:`wahwah.analysis.calibrate.problem
 
 from __future__ import annotations
 
+import math
+
 import subprocess
 import sys
 import time
@@ -72,8 +74,13 @@ def parse_extensions(texts, raw: dict) -> list[dict]:
     """Model-comparison variants {name, switch, centre, width} of ``--extension NAME:WIDTH[:CENTRE]`` arguments
     (centre: the device file's value, 0 when it has none)."""
     specs, centres = _specs(texts or [], "--extension", EXTENSIONS)
-    return [{"name": EXTENSIONS[p["name"]], "switch": EXTENSIONS[p["name"]], "width": p["width"],
-             "centre": centres.get(p["name"], supplement_values(raw, [p["name"]])[p["name"]])} for p in specs]
+    out = [{"name": EXTENSIONS[p["name"]], "switch": EXTENSIONS[p["name"]], "width": p["width"],
+            "centre": centres.get(p["name"], supplement_values(raw, [p["name"]])[p["name"]])} for p in specs]
+    for p, v in zip(specs, out):
+        if not math.isfinite(v["centre"]):  # the line's log10 bandwidth of a device without a line
+            raise ConfigError(f"command line (--extension): {p['name']} has no centre (the device has none); "
+                              f"allowed: NAME:WIDTH:CENTRE with a finite CENTRE")
+    return out
 
 
 def settings(args) -> tuple[dict, dict, object, list, dict, list]:
