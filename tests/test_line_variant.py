@@ -142,3 +142,15 @@ def test_calibrate_cli_needs_a_centre_for_the_line(raw):
     with pytest.raises(ConfigError) as err:  # a device without a line has no finite log10 bandwidth
         parse_extensions(["log10_line_bandwidth_MHz:0.5"], raw)
     assert "--extension" in str(err.value) and "\n" not in str(err.value)
+
+
+def test_pair_leakage_check_plays_the_same_line(run_raw, raw):
+    from wahwah.experiments import bus
+    from wahwah.experiments.observables import Setup
+
+    run, _ = run_raw
+    setup = Setup(run["pulses"], run["numerics"], run["stroboscopic"], run["landscape"])
+    out = bus.qb_leakage_per_qa_pulse(setup, resolve(with_line(raw, 100.0), 1))
+    for theta in ("pi", "pi2"):  # J = 0: the pair is the product model, line and all
+        assert out[f"qb_leak_per_qa_drag_{theta}_pair"] == pytest.approx(out[f"qb_leak_per_qa_drag_{theta}_product"],
+                                                                         abs=1e-9)

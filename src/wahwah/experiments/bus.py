@@ -21,12 +21,15 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+from scipy.linalg import expm
 
 from wahwah.control.landscape import INITIAL_STATES, evaluate
 from wahwah.experiments import observables as obs
+from wahwah.physics.awg import on_line
 from wahwah.physics.device import Device, resolve
 from wahwah.physics.extensions import coupled_pair, pair_propagator
-from wahwah.physics.propagate import embed, pulse_propagator
+from wahwah.physics.model import drive_line_of
+from wahwah.physics.propagate import embed, n_steps, pulse_propagator
 from wahwah.physics.pulses import THETAS
 
 
@@ -82,8 +85,15 @@ def spectator_phase_deg(u: np.ndarray, levels: int, spectator: str, energy_1: fl
 
 
 def _pulse(panel, device: Device, drive: str, levels: int, Am: float, fm: float, beta: float, amp: float):
+    """(H0, propagator) of one pulse on the pair; through the device's drive line as the product model plays it
+    (:func:`wahwah.physics.awg.on_line`: t_g and the filter's tail, the tail's free evolution undone)."""
     h0, hx, hy = coupled_pair(device, drive, levels)
-    return h0, pair_propagator(h0, hx, hy, panel.shape(Am, fm, beta), amp, panel.dt_ns)
+    shape, line = panel.shape(Am, fm, beta), drive_line_of(device.extensions)
+    if line is None:
+        return h0, pair_propagator(h0, hx, hy, shape, amp, panel.dt_ns)
+    step = shape.tg_ns / n_steps(shape.tg_ns, panel.dt_ns)
+    played = on_line(shape, line, step)
+    return h0, expm(1j * (played.tg_ns - shape.tg_ns) * h0) @ pair_propagator(h0, hx, hy, played, amp, step)
 
 
 def strobe_observables(setup, device: Device) -> dict:
