@@ -306,10 +306,12 @@ SAMPLING_ROWS = {"minimal standard-RB EPS, Qb DRAG, tg = {tg} ns": "qb_standard"
 EXPLANATIONS = {
     "alternating-RB EPS of Qb with Qa DRAG, tg = 16 ns": (
         "not reproduced, not explained: the paper's value lies outside the sampling range of its own protocol "
-        "repeated (target protocol); no coupling setting (inference_loo) and no tested extension predicts it "
-        "held out without worsening the training fit: the bus exchange J, fitted and simulated on the coupled "
-        "pair, moves it by less than the spread between RB sequence subsets (model_comparison's pair_* columns); "
-        "the counter-rotating terms (beyond_rwa) by less than 0.1 % per step; see docs/modelling/model_comparison.md"),
+        "repeated (target protocol); no coupling setting (inference_loo) predicts it held out; of the tested "
+        "extensions, a low-pass drive line (its bandwidth fitted on the training data, which it fits better) "
+        "moves it about halfway towards the paper, not into its interval (model_comparison, line_sensitivity); "
+        "the bus exchange J, fitted and simulated on the coupled pair, moves it by less than the spread between "
+        "RB sequence subsets (pair_* columns); the counter-rotating terms (beyond_rwa) by less than 0.1 % per "
+        "step; see docs/modelling/model_comparison.md"),
     "max |F_gate(Qa Wah-Wah RB, paper) - F_gate(true idle)|, tg = 16 ns": (
         "not explained: the calibrated model and the bus-J extension leave Qb's F_gate under Table S3's Wah-Wah "
         "below true idling (model_comparison); see docs/modelling/model_comparison.md"),
