@@ -44,3 +44,23 @@ def test_slurm_profile_sets_no_blanket_allocation():
     blanket = {"mem_mb", "mem", "runtime", "cpus_per_task", "threads"} & set(profile.get("default-resources", {}))
     assert not blanket, f"profiles/slurm/config.yaml: default-resources sets {sorted(blanket)}; the rules declare them"
     assert not profile.get("set-threads") and not profile.get("set-resources")
+
+
+# targets without a job of their own, and the speed-limit map (its own target, built by tests/test_speed_map.py)
+NOT_IN_SMOKE = {"adequacy", "beyond", "chip", "protocol", "speed_limit_map", "speed_map_chunk", "speed_map_table",
+                "fig_speed_limit_map"}
+
+
+def test_the_smoke_config_runs_every_rule(tmp_path):
+    """CI's smoke workflow exercises every rule of the workflow but the targets above (a dry run from nothing)."""
+    import re
+    import subprocess
+
+    from smoke import SMOKE, copy_workflow
+
+    work = copy_workflow(tmp_path)
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "2", "--configfile", SMOKE],
+                         cwd=work, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    ran = set(re.findall(r"^(?:local)?rule (\w+):", out.stdout, flags=re.M))
+    assert sorted(set(RULES) - ran - NOT_IN_SMOKE) == []

@@ -32,3 +32,5 @@ rule line_sensitivity:
 
 
 ADEQUACY.append("results/tables/line_sensitivity.csv")
+if MC["enabled"] and RUN["inference"]["enabled"]:  # as the comparison itself (the smoke config builds it)
+    ALL_TARGETS.append("results/tables/line_sensitivity.csv")
