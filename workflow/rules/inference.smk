@@ -2,8 +2,9 @@
 # RB and QPT predicted, held out. Settings: config `inference` (docs/modelling/inference.md).
 # It always runs on the supplement's model (SUPPLEMENT_DEVICE), whatever `model` says.
 
-# inference.loo is issue 20's study (inference_loo.smk), not a setting of these rules: left out of their params
-INF = {k: v for k, v in RUN["inference"].items() if k != "loo"}
+# inference.loo and inference.model_comparison are issue 20's studies (inference_loo.smk, model_comparison.smk),
+# not settings of these rules: left out of their params (changing a variant does not refit the default model)
+INF = {k: v for k, v in RUN["inference"].items() if k not in ("loo", "model_comparison")}
 INF_CODE = ("analysis/inference",)
 # the trains as the measurement files played them (inference_stroboscopic; Fig. 2's own phase step may differ)
 INF_CFG = {"inference": INF, **{k: RUN[k] for k in ("pulses", "numerics", "landscape", "readout")},
