@@ -82,6 +82,25 @@ def test_parameter_change_reruns_only_dependents(smoke_build, tmp_path):
                 "results/figures/figS2.pdf", "results/device/bias1.json", "results/inference/posterior.json"} & built
 
 
+def test_a_study_setting_reruns_the_study_not_the_default_fit(smoke_build, tmp_path):
+    """inference.loo and inference.model_comparison set issue 20's studies (target adequacy): a change reruns the
+    study's jobs, never the default model's fit, profile or predictions (a dry run on a copy of the build)."""
+    import re
+    import subprocess
+    import sys
+
+    workdir = copy_build(smoke_build, tmp_path)
+    change = workdir / "study.yaml"
+    change.write_text(yaml.safe_dump({"inference": {"model_comparison": {"line_bandwidths_MHz": [150.0]},
+                                                    "loo": {"profile": {"points": 5}}}}))
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", "tests/config/smoke.yaml",
+                          str(change)], cwd=workdir, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-2000:]
+    jobs = set(re.findall(r"^(?:local)?rule (\w+):", out.stdout, flags=re.M))
+    assert {"line_sensitivity", "inference_loo_profile"} <= jobs
+    assert not {"inference_fit", "inference_profile", "inference_predict"} & jobs
+
+
 def test_bad_config_stops_before_any_result(tmp_path):
     fresh = copy_workflow(tmp_path)
     bad = fresh / "bad.yaml"
