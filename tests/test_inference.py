@@ -37,7 +37,8 @@ def test_parameters_read_the_supplement_and_write_a_valid_device(tmp_path):
     raw = load_device_file(DEVICE_FILE)
     centre = supplement_values(raw, PARAMETERS)
     assert centre == {"lambda1_b": 0.5, "lambda2_b": 1.2, "lambda2_a": 2.4, "lambda1_qb_drive_on_qa": 1.0,
-                      "lambda2_qb_drive_on_qb": 1.25, "delta_offset_MHz": 0.0, "bus_coupling_MHz": 0.0}
+                      "lambda2_qb_drive_on_qb": 1.25, "delta_offset_MHz": 0.0, "bus_coupling_MHz": 0.0,
+                      "log10_line_bandwidth_MHz": float("inf")}  # the supplement's pulses reach the transmons as drawn
     new = with_parameters(raw, {"lambda2_b": 1.3, "lambda1_qb_drive_on_qa": 1.4, "lambda2_qb_drive_on_qb": 2.0,
                                 "delta_offset_MHz": 3.0})
     assert raw["drives"]["qa"]["couplings"]["qb"] == [0.5, 1.2]  # the input is not modified
