@@ -7,9 +7,9 @@ import pytest
 
 from wahwah.config.configtools import ConfigError
 from wahwah.config.devicefile import load_device_file
-from wahwah.physics.awg import AWG
+from wahwah.physics.awg import AWG, Distorted
 from wahwah.physics.device import TWO_PI, Extensions, resolve
-from wahwah.physics.extensions import (Distorted, bus_coupling_MHz, bus_exchange, coupled_pair, line_shape,
+from wahwah.physics.extensions import (bus_coupling_MHz, bus_exchange, coupled_pair, line_shape,
                                        lorentzian_slope_per_GHz, pair_propagator, spectral_propagator,
                                        transition_envelopes)
 from wahwah.physics.model import driven_transmon, two_transmon_operators

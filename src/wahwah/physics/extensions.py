@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from wahwah.physics.awg import Distorted, on_line  # noqa: F401 (Distorted: re-exported)
+from wahwah.physics.awg import on_line
 from wahwah.physics.device import TWO_PI, Device, Extensions
 from wahwah.physics.model import drive_line_of, driven_transmon, ladder_terms
 from wahwah.physics.propagate import _A1, _A2, chain, expm_hermitian, node_times
